@@ -1,0 +1,16 @@
+# wcsph_library(<target> [DEPS <targets>...])
+# One static library per src/ folder, from the folder's *.cpp (header-only -> INTERFACE).
+function(wcsph_library target)
+    cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+    if(sources)
+        add_library(${target} STATIC ${sources})
+        target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+        target_link_libraries(${target} PUBLIC ${L_DEPS})
+    else()
+        add_library(${target} INTERFACE)
+        target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+        target_link_libraries(${target} INTERFACE ${L_DEPS})
+    endif()
+endfunction()

@@ -1,0 +1,1 @@
+wcsph_library(wcsph_boundaries DEPS wcsph_sph wcsph_particles)

@@ -1,0 +1,65 @@
+#pragma once
+/// \file Args.hpp
+/// \brief Command-line handling shared by all applications (OpenFOAM style).
+///
+///   Args args(argc, argv, "jumpGenerate", "Generate the initial particle set of a channel case");
+///   args.addBool("-overwrite", "overwrite an existing 0/ folder");
+///   args.addOption("-threads", "N", "number of OpenMP threads");
+///   args.parse();             // handles -help (prints usage, exits 0) and bad options
+///                             // (prints "Invalid option: -x" + "See 'app -help' for usage",
+///                             //  exits 1)
+///   args.caseDir();           // -case DIR, default "."
+///   args.found("-overwrite"); args.get("-threads"); args.getOrDefault("-threads", "2")
+/// Common options always present: -case DIR, -help, -doc-less; time selection (-latestTime,
+/// -time RANGES, -noZero) is added by addTimeOptions() for the tools that loop over times.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wcsph {
+
+class Args {
+public:
+    Args(int argc, char** argv, std::string appName, std::string description);
+
+    void addBool(const std::string& opt, const std::string& help);
+    void addOption(const std::string& opt, const std::string& argName, const std::string& help);
+    /// -latestTime, -time RANGES, -noZero.
+    void addTimeOptions();
+    /// Parse; may print usage and exit(0) for -help, or print the error and exit(1).
+    void parse();
+
+    bool found(const std::string& opt) const;
+    std::string get(const std::string& opt) const;
+    std::string getOrDefault(const std::string& opt, const std::string& deflt) const;
+    std::filesystem::path caseDir() const;
+    const std::string& appName() const { return appName_; }
+    /// The command line as typed, for the log header.
+    std::string commandLine() const;
+
+    /// True if time t (named 'name') is selected by -time/-latestTime/-noZero among 'all'.
+    /// Ranges: "0.5", "0.5:1", ":1", "1:", comma or space separated.
+    static bool inTimeRanges(const std::string& ranges, double t);
+
+    std::string usage() const;
+
+private:
+    struct Option {
+        std::string argName; // empty for a flag
+        std::string help;
+    };
+    int argc_;
+    char** argv_;
+    std::string appName_;
+    std::string description_;
+    std::map<std::string, Option> options_;
+    std::vector<std::string> order_;
+    std::map<std::string, std::string> values_;
+};
+
+/// Print the OpenFOAM-like banner and header (Exec, Date, Time, Host, PID, Case, nThreads).
+void printBanner(const Args& args);
+
+} // namespace wcsph

@@ -1,0 +1,1 @@
+wcsph_library(wcsph_case DEPS wcsph_dictionary Boost::filesystem)

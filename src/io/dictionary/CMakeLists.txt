@@ -1,0 +1,1 @@
+wcsph_library(wcsph_dictionary DEPS wcsph_core Boost::boost)

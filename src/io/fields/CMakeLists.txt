@@ -1,0 +1,1 @@
+wcsph_library(wcsph_fields DEPS wcsph_particles wcsph_dictionary wcsph_case)

@@ -1,0 +1,1 @@
+wcsph_library(wcsph_particles DEPS wcsph_core)

@@ -1,0 +1,134 @@
+#include "particles/ParticleSet.hpp"
+
+#include "core/Error.hpp"
+
+#include <algorithm>
+
+namespace wcsph {
+
+const char* kindName(ParticleKind k) {
+    switch (k) {
+    case ParticleKind::fluid: return "fluid";
+    case ParticleKind::wall: return "wall";
+    case ParticleKind::inlet: return "inlet";
+    case ParticleKind::outlet: return "outlet";
+    }
+    return "unknown";
+}
+
+void ParticleSet::resize(std::size_t n) {
+    position.resize(n, Vector2::Zero());
+    velocity.resize(n, Vector2::Zero());
+    rho.resize(n, 0);
+    p.resize(n, 0);
+    mass.resize(n, 0);
+    kind.resize(n, ParticleKind::fluid);
+    id.resize(n, 0);
+    mirror.resize(n, Vector2::Zero());
+}
+
+void ParticleSet::reserve(std::size_t n) {
+    position.reserve(n);
+    velocity.reserve(n);
+    rho.reserve(n);
+    p.reserve(n);
+    mass.reserve(n);
+    kind.reserve(n);
+    id.reserve(n);
+    mirror.reserve(n);
+}
+
+std::size_t ParticleSet::add(const Vector2& x, const Vector2& u, Scalar rho_, Scalar p_, Scalar m,
+                             ParticleKind k, Label id_, const Vector2& mirror_) {
+    position.push_back(x);
+    velocity.push_back(u);
+    rho.push_back(rho_);
+    p.push_back(p_);
+    mass.push_back(m);
+    kind.push_back(k);
+    id.push_back(id_);
+    mirror.push_back(mirror_);
+    return position.size() - 1;
+}
+
+namespace {
+template <class T>
+void permuteField(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
+    std::vector<T> out(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        out[i] = field[order[i]];
+    }
+    field.swap(out);
+}
+
+template <class T>
+void compactField(std::vector<T>& field, const std::vector<std::uint8_t>& remove) {
+    std::size_t w = 0;
+    for (std::size_t r = 0; r < field.size(); ++r) {
+        if (!remove[r]) {
+            field[w++] = field[r];
+        }
+    }
+    field.resize(w);
+}
+} // namespace
+
+void ParticleSet::permute(const std::vector<std::uint32_t>& order) {
+    permuteField(position, order);
+    permuteField(velocity, order);
+    permuteField(rho, order);
+    permuteField(p, order);
+    permuteField(mass, order);
+    permuteField(kind, order);
+    permuteField(id, order);
+    permuteField(mirror, order);
+}
+
+void ParticleSet::removeIf(const std::vector<std::uint8_t>& remove) {
+    compactField(position, remove);
+    compactField(velocity, remove);
+    compactField(rho, remove);
+    compactField(p, remove);
+    compactField(mass, remove);
+    compactField(kind, remove);
+    compactField(id, remove);
+    compactField(mirror, remove);
+}
+
+std::size_t ParticleSet::count(ParticleKind k) const {
+    return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
+}
+
+Label ParticleSet::nextId() const {
+    Label m = -1;
+    for (Label i : id) {
+        m = std::max(m, i);
+    }
+    return m + 1;
+}
+
+std::size_t ParticleSet::bytes() const {
+    return position.capacity() * sizeof(Vector2) + velocity.capacity() * sizeof(Vector2) +
+           rho.capacity() * sizeof(Scalar) + p.capacity() * sizeof(Scalar) +
+           mass.capacity() * sizeof(Scalar) + kind.capacity() * sizeof(ParticleKind) +
+           id.capacity() * sizeof(Label) + mirror.capacity() * sizeof(Vector2);
+}
+
+void ParticleSet::checkConsistent(const std::string& where) const {
+    const std::size_t n = position.size();
+    auto check = [&](std::size_t m, const char* name) {
+        if (m != n) {
+            throw Error(where + ": field '" + name + "' has " + std::to_string(m) +
+                        " values but 'positions' has " + std::to_string(n));
+        }
+    };
+    check(velocity.size(), "U");
+    check(rho.size(), "rho");
+    check(p.size(), "p");
+    check(mass.size(), "mass");
+    check(kind.size(), "kind");
+    check(id.size(), "id");
+    check(mirror.size(), "mirror");
+}
+
+} // namespace wcsph

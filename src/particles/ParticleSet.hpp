@@ -1,0 +1,65 @@
+#pragma once
+/// \file ParticleSet.hpp
+/// \brief All particles of a case as a structure of arrays.
+///
+/// One contiguous buffer per field. Kinds:
+///   fluid  - integrated by the momentum and continuity equations;
+///   wall   - fixed ghost particles; values mirrored from the fluid at 'mirror';
+///   inlet  - inflow-buffer particles moving with the imposed velocity;
+///   outlet - outflow-buffer particles moving with the imposed velocity.
+/// 'mirror' is the interpolation node of a wall particle (its image across the wall);
+/// for other kinds it is unused and kept at (0, 0).
+
+#include "core/Types.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wcsph {
+
+enum class ParticleKind : std::int8_t { fluid = 0, wall = 1, inlet = 2, outlet = 3 };
+
+const char* kindName(ParticleKind k);
+
+class ParticleSet {
+public:
+    std::vector<Vector2> position; ///< [m]
+    std::vector<Vector2> velocity; ///< U [m/s]
+    std::vector<Scalar> rho;       ///< density [kg/m3]
+    std::vector<Scalar> p;         ///< pressure [Pa]
+    std::vector<Scalar> mass;      ///< mass per unit width [kg/m]
+    std::vector<ParticleKind> kind;
+    std::vector<Label> id;         ///< persistent id, unique
+    std::vector<Vector2> mirror;   ///< wall interpolation node [m]
+
+    std::size_t size() const { return position.size(); }
+    bool empty() const { return position.empty(); }
+    void resize(std::size_t n);
+    void reserve(std::size_t n);
+    void clear() { resize(0); }
+
+    /// Append one particle; returns its index.
+    std::size_t add(const Vector2& x, const Vector2& u, Scalar rho_, Scalar p_, Scalar m,
+                    ParticleKind k, Label id_, const Vector2& mirror_ = Vector2::Zero());
+
+    /// Apply a permutation: new index i holds old index order[i] (order.size() == size()).
+    /// Fields not in the list are untouched; scratch is reused between calls.
+    void permute(const std::vector<std::uint32_t>& order);
+
+    /// Remove the particles with remove[i] != 0, keeping the others in order.
+    void removeIf(const std::vector<std::uint8_t>& remove);
+
+    /// Count of particles of one kind.
+    std::size_t count(ParticleKind k) const;
+    /// Largest id + 1 (0 when empty): the next free id.
+    Label nextId() const;
+
+    /// Bytes held by the field buffers (capacity), for the memory report.
+    std::size_t bytes() const;
+
+    /// Throws wcsph::Error naming the field if the arrays differ in length.
+    void checkConsistent(const std::string& where) const;
+};
+
+} // namespace wcsph

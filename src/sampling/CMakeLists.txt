@@ -1,0 +1,1 @@
+wcsph_library(wcsph_sampling DEPS wcsph_particles wcsph_sph GSL::gsl)
