@@ -1,0 +1,52 @@
+#include "particles/CellList.hpp"
+
+#include "core/Error.hpp"
+
+#include <cmath>
+
+namespace wcsph {
+
+CellList::CellList(const Vector2& lo, const Vector2& hi, double cellSize)
+    : lo_(lo), hi_(hi), cellSize_(cellSize), invCell_(1.0 / cellSize) {
+    if (!(cellSize > 0) || !(hi.x() > lo.x()) || !(hi.y() > lo.y())) {
+        throw Error("CellList: empty box or non-positive cell size");
+    }
+    // +1 so that x == hi still falls inside, +2 for the ghost ring.
+    nx_ = static_cast<int>(std::floor((hi.x() - lo.x()) * invCell_)) + 1 + 2;
+    ny_ = static_cast<int>(std::floor((hi.y() - lo.y()) * invCell_)) + 1 + 2;
+    const double cells = static_cast<double>(nx_) * ny_;
+    if (cells > 4.0e8) {
+        throw Error("CellList: " + std::to_string(cells) + " cells is too many; domain box too "
+                    "large for the smoothing length");
+    }
+    start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+}
+
+std::size_t CellList::build(const std::vector<Vector2>& position) {
+    const std::size_t n = position.size();
+    const std::size_t nCells = static_cast<std::size_t>(nx_) * ny_;
+    cellOfParticle_.resize(n);
+    order_.resize(n);
+    std::fill(start_.begin(), start_.end(), 0u);
+    std::size_t outside = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vector2& x = position[i];
+        if (!(x.x() >= lo_.x() && x.x() <= hi_.x() && x.y() >= lo_.y() && x.y() <= hi_.y())) {
+            ++outside;
+        }
+        const int c = cellOf(x);
+        cellOfParticle_[i] = static_cast<std::uint32_t>(c);
+        ++start_[c + 1];
+    }
+    for (std::size_t c = 0; c < nCells; ++c) {
+        start_[c + 1] += start_[c];
+    }
+    // Stable scatter: a running cursor per cell.
+    cursor_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        order_[cursor_[cellOfParticle_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    return outside;
+}
+
+} // namespace wcsph

@@ -1,0 +1,72 @@
+#pragma once
+/// \file CellList.hpp
+/// \brief Cell-linked list over a fixed box, cells of one support width, built in O(N) by a
+/// stable counting sort.
+///
+/// Cells are numbered row-major with x fastest: c = iy*nx + ix. After the particles are
+/// permuted with order() (ParticleSet::permute), the particles of cell c are the index
+/// range [cellStart(c), cellStart(c+1)). Three neighbouring cells of one row are contiguous,
+/// so the 3x3 neighbourhood of a particle is three contiguous index ranges (rowRanges()).
+/// One ghost ring of empty cells surrounds the box, so no bounds checks are needed.
+
+#include "core/Types.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace wcsph {
+
+class CellList {
+public:
+    CellList() = default;
+    /// Box [lo, hi]; cell size >= support radius.
+    CellList(const Vector2& lo, const Vector2& hi, double cellSize);
+
+    /// Bin positions: fills order() (new index -> old index, stable within a cell) and the
+    /// cell ranges *for the sorted order*. Returns the number of particles outside the box
+    /// (they are put in the nearest border cell so that nothing is lost; the caller decides
+    /// whether that is an error).
+    std::size_t build(const std::vector<Vector2>& position);
+    /// Permutation from the last build(): sorted index -> original index.
+    const std::vector<std::uint32_t>& order() const { return order_; }
+
+    int nx() const { return nx_; }
+    int ny() const { return ny_; }
+    double cellSize() const { return cellSize_; }
+    const Vector2& lo() const { return lo_; }
+    const Vector2& hi() const { return hi_; }
+
+    /// Cell index of a point (clamped into the box).
+    int cellOf(const Vector2& x) const {
+        int ix = static_cast<int>((x.x() - lo_.x()) * invCell_) + 1;
+        int iy = static_cast<int>((x.y() - lo_.y()) * invCell_) + 1;
+        ix = ix < 1 ? 1 : (ix > nx_ - 2 ? nx_ - 2 : ix);
+        iy = iy < 1 ? 1 : (iy > ny_ - 2 ? ny_ - 2 : iy);
+        return iy * nx_ + ix;
+    }
+    std::uint32_t cellStart(int c) const { return start_[c]; }
+
+    /// Call f(begin, end) for the three contiguous index ranges (rows iy-1, iy, iy+1) that
+    /// hold every particle within one cell size of x.
+    template <class F> void forEachRowRange(const Vector2& x, F&& f) const {
+        const int c = cellOf(x);
+        for (int dy = -1; dy <= 1; ++dy) {
+            const int r = c + dy * nx_;
+            f(start_[r - 1], start_[r + 2]);
+        }
+    }
+
+private:
+    Vector2 lo_ = Vector2::Zero();
+    Vector2 hi_ = Vector2::Zero();
+    double cellSize_ = 1;
+    double invCell_ = 1;
+    int nx_ = 0; // including the ghost ring
+    int ny_ = 0;
+    std::vector<std::uint32_t> start_; // nx*ny + 1
+    std::vector<std::uint32_t> order_;
+    std::vector<std::uint32_t> cellOfParticle_;
+    std::vector<std::uint32_t> cursor_;
+};
+
+} // namespace wcsph
