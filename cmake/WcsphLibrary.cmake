@@ -1,9 +1,17 @@
-# wcsph_library(<target> [DEPS <targets>...])
-# One static library per src/ folder, from the folder's *.cpp (header-only -> INTERFACE).
+# wcsph_library(<target> [DIRS <subdirs>...] [DEPS <targets>...])
+# One static library per src/ folder, from the folder's *.cpp and its subfolders' *.cpp
+# (only the listed DIRS when given). Header-only -> INTERFACE library.
 function(wcsph_library target)
-    cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
-    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-                                        ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+    cmake_parse_arguments(L "" "" "DIRS;DEPS" ${ARGN})
+    if(L_DIRS)
+        set(globs ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+        foreach(d ${L_DIRS})
+            list(APPEND globs ${CMAKE_CURRENT_SOURCE_DIR}/${d}/*.cpp)
+        endforeach()
+    else()
+        set(globs ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+    endif()
+    file(GLOB sources CONFIGURE_DEPENDS ${globs})
     if(sources)
         add_library(${target} STATIC ${sources})
         target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
