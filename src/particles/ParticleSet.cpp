@@ -52,13 +52,21 @@ std::size_t ParticleSet::add(const Vector2& x, const Vector2& u, Scalar rho_, Sc
 }
 
 namespace {
+/// Gather field[order[i]] into the scratch buffer, then swap: the old buffer becomes the
+/// scratch of the next call, so nothing is allocated once capacities have grown.
 template <class T>
-void permuteField(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
-    std::vector<T> out(order.size());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-        out[i] = field[order[i]];
+void permuteField(std::vector<T>& field, const std::vector<std::uint32_t>& order,
+                  std::vector<T>& scratch) {
+    const auto n = static_cast<std::ptrdiff_t>(order.size());
+    scratch.resize(order.size());
+    const T* in = field.data();
+    T* out = scratch.data();
+    const std::uint32_t* o = order.data();
+#pragma omp parallel for schedule(static) if (n > 20000)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        out[i] = in[o[i]];
     }
-    field.swap(out);
+    field.swap(scratch);
 }
 
 template <class T>
@@ -74,14 +82,14 @@ void compactField(std::vector<T>& field, const std::vector<std::uint8_t>& remove
 } // namespace
 
 void ParticleSet::permute(const std::vector<std::uint32_t>& order) {
-    permuteField(position, order);
-    permuteField(velocity, order);
-    permuteField(rho, order);
-    permuteField(p, order);
-    permuteField(mass, order);
-    permuteField(kind, order);
-    permuteField(id, order);
-    permuteField(mirror, order);
+    permuteField(position, order, scratchVector_);
+    permuteField(velocity, order, scratchVector_);
+    permuteField(mirror, order, scratchVector_);
+    permuteField(rho, order, scratchScalar_);
+    permuteField(p, order, scratchScalar_);
+    permuteField(mass, order, scratchScalar_);
+    permuteField(kind, order, scratchKind_);
+    permuteField(id, order, scratchLabel_);
 }
 
 void ParticleSet::removeIf(const std::vector<std::uint8_t>& remove) {
@@ -111,7 +119,10 @@ std::size_t ParticleSet::bytes() const {
     return position.capacity() * sizeof(Vector2) + velocity.capacity() * sizeof(Vector2) +
            rho.capacity() * sizeof(Scalar) + p.capacity() * sizeof(Scalar) +
            mass.capacity() * sizeof(Scalar) + kind.capacity() * sizeof(ParticleKind) +
-           id.capacity() * sizeof(Label) + mirror.capacity() * sizeof(Vector2);
+           id.capacity() * sizeof(Label) + mirror.capacity() * sizeof(Vector2) +
+           scratchVector_.capacity() * sizeof(Vector2) +
+           scratchScalar_.capacity() * sizeof(Scalar) + scratchLabel_.capacity() * sizeof(Label) +
+           scratchKind_.capacity() * sizeof(ParticleKind);
 }
 
 void ParticleSet::checkConsistent(const std::string& where) const {

@@ -60,6 +60,13 @@ public:
 
     /// Throws wcsph::Error naming the field if the arrays differ in length.
     void checkConsistent(const std::string& where) const;
+
+private:
+    // Scratch buffers of permute(), kept so that sorting every step allocates nothing.
+    std::vector<Vector2> scratchVector_;
+    std::vector<Scalar> scratchScalar_;
+    std::vector<Label> scratchLabel_;
+    std::vector<ParticleKind> scratchKind_;
 };
 
 } // namespace wcsph

@@ -47,7 +47,7 @@ void updateGhostWalls(ParticleSet& ps, const CellList& cells, const Kernel& K,
     const Scalar* p = ps.p.data();
     const Scalar* m = ps.mass.data();
     const ParticleKind* kind = ps.kind.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 1024)
     for (std::ptrdiff_t w = 0; w < n; ++w) {
         const std::uint32_t k = wallIndex[w];
         const Vector2 node = ps.mirror[k];

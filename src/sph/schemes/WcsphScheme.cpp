@@ -107,7 +107,7 @@ public:
         const auto sn = static_cast<std::ptrdiff_t>(n);
         const EosParams eos = params.eos;
         // Predictor.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (sn > 2048)
         for (std::ptrdiff_t i = 0; i < sn; ++i) {
             if (ps_.kind[i] != ParticleKind::fluid) {
                 continue;
@@ -130,7 +130,7 @@ public:
         double t3 = now();
         timers.forces += t3 - t2;
         // Corrector.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (sn > 2048)
         for (std::ptrdiff_t i = 0; i < sn; ++i) {
             if (ps_.kind[i] != ParticleKind::fluid) {
                 continue;
@@ -205,7 +205,7 @@ private:
         const Vector2 g = params.g;
         Scalar maxA2 = 0, maxV = 0, maxU2 = 0;
         std::uint64_t count = 0;
-#pragma omp parallel for schedule(static) reduction(max : maxA2, maxV, maxU2) reduction(+ : count)
+#pragma omp parallel for schedule(static) reduction(max : maxA2, maxV, maxU2) reduction(+ : count) if (n > 2048)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             if (kind[i] != ParticleKind::fluid) {
                 acc[i].setZero();
@@ -268,7 +268,7 @@ private:
         const Scalar band = params.densityBand;
         const Vector2 lo = params.lo, hi = params.hi;
         std::ptrdiff_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > 2048)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             const Vector2& x = ps_.position[i];
             const bool finite = std::isfinite(x.x()) && std::isfinite(x.y()) &&
@@ -312,7 +312,7 @@ private:
         const auto n = static_cast<std::ptrdiff_t>(ps_.size());
         const Scalar s2 = K_.support2();
         std::ptrdiff_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > 2048)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             if (ps_.kind[i] != ParticleKind::fluid) {
                 continue;
