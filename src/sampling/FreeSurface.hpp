@@ -1,0 +1,35 @@
+#pragma once
+/// \file FreeSurface.hpp
+/// \brief Free-surface depth of a particle set on vertical probe lines.
+///
+/// Method: the kernel-interpolated fluid fraction phi(y) = SUM_j W(r - r_j) V_j along the
+/// vertical line x = const (fluid, inlet and outlet particles; walls excluded), sampled from
+/// the bed upwards in steps of dx/4. The surface is the first level where phi falls below
+/// 0.5, located by linear interpolation between samples. For a lattice half-plane of
+/// particles the 0.5 level of phi is the geometric surface (half a spacing above the top
+/// row), so a still column of depth H reads H. Isolated droplets (phi = W0 V, about 0.18 at
+/// h = 4/3 dx) are ignored, and spray above the continuous column does not count.
+
+#include "core/Types.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <vector>
+
+namespace wcsph::sampling {
+
+struct SurfaceParams {
+    Scalar dx = 0.001;     ///< particle spacing [m]
+    Scalar hByDx = 4.0 / 3.0; ///< smoothing length of the measuring kernel (Gaussian)
+    Scalar bedY = 0;       ///< bed level [m]
+    Scalar yMax = 1;       ///< top of the scan [m]
+    Scalar level = 0.5;    ///< phi level of the surface
+};
+
+/// Depth above the bed at each probe x (0 where phi < level at the bed: dry).
+std::vector<Scalar> surfaceDepths(const ParticleSet& ps, const std::vector<Scalar>& xs,
+                                  const SurfaceParams& params);
+
+/// Fluid fraction phi at point r (for tests and diagnostics).
+Scalar fluidFraction(const ParticleSet& ps, const Vector2& r, const SurfaceParams& params);
+
+} // namespace wcsph::sampling
