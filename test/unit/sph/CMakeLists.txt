@@ -1,0 +1,2 @@
+# Unit tests of src/sph: one line per test program.
+wcsph_add_unit_test(sphKernelTest KernelTest.cpp LIBS wcsph_sph)
