@@ -14,8 +14,10 @@
 /// -time RANGES, -noZero) is added by addTimeOptions() for the tools that loop over times.
 
 #include <filesystem>
+#include <iosfwd>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wcsph {
@@ -30,6 +32,9 @@ public:
     void addTimeOptions();
     /// Parse; may print usage and exit(0) for -help, or print the error and exit(1).
     void parse();
+    /// parse() without exiting, for tests and embedding: writes usage to 'out' and errors
+    /// to 'err'; returns -1 to carry on, else the exit code (0 after -help, 1 on an error).
+    int parse(std::ostream& out, std::ostream& err);
 
     bool found(const std::string& opt) const;
     std::string get(const std::string& opt) const;
@@ -41,7 +46,15 @@ public:
 
     /// True if time t (named 'name') is selected by -time/-latestTime/-noZero among 'all'.
     /// Ranges: "0.5", "0.5:1", ":1", "1:", comma or space separated.
+    /// Throws wcsph::Error on a malformed range list.
     static bool inTimeRanges(const std::string& ranges, double t);
+    /// Throws wcsph::Error naming the first malformed range; a no-op for a valid list.
+    static void checkTimeRanges(const std::string& ranges);
+
+    /// The times chosen by -time/-latestTime/-noZero among 'all' (value, name), in order.
+    /// No selection option: every time. -time and -latestTime together: their union.
+    std::vector<std::pair<double, std::string>>
+    selectTimes(const std::vector<std::pair<double, std::string>>& all) const;
 
     std::string usage() const;
 

@@ -3,6 +3,8 @@
 /// \brief Atomic writing of a time folder: write into a hidden temporary folder, then rename.
 
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <string>
 
 namespace wcsph::io {
@@ -25,7 +27,10 @@ public:
     std::filesystem::path finalPath() const { return final_; }
     void commit();
 
-    /// Remove stale temporaries left by killed runs.
+    /// Remove stale temporaries left by killed runs: hidden '.<name>.tmp-<pid>' folders
+    /// whose process is gone. A '.<name>.old-<pid>' folder (a run killed inside commit())
+    /// is renamed back to <name> when <name> is missing, as it is the only complete copy,
+    /// and removed otherwise. Folders of live processes are left alone.
     static void removeStale(const std::filesystem::path& caseDir);
 
 private:
@@ -36,5 +41,9 @@ private:
 
 /// Write 'text' to 'file' atomically (temporary + rename).
 void writeFileAtomic(const std::filesystem::path& file, const std::string& text);
+/// Same, streaming: 'writer' fills a binary ofstream opened on 'file'.tmp-<pid>, which is
+/// renamed onto 'file' when writer returns (removed if it throws).
+void writeFileAtomic(const std::filesystem::path& file,
+                     const std::function<void(std::ostream&)>& writer);
 
 } // namespace wcsph::io

@@ -1,0 +1,1 @@
+wcsph_add_unit_test(caseTest TimeFolderTest.cpp LIBS wcsph_case)

@@ -1,0 +1,1 @@
+wcsph_add_unit_test(fieldsTest ParticleFieldsTest.cpp VtkWriterTest.cpp LIBS wcsph_fields)
