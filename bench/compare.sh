@@ -107,7 +107,7 @@ for ((r = 1; r <= rounds; ++r)); do
             [ -x "$exe" ] || continue
             echo "== round $r/$rounds: $side $name"
             "$exe" --benchmark_repetitions=1 --benchmark_out="$out/$side-$name-$r.json" \
-                --benchmark_out_format=json "$@" > /dev/null
+                --benchmark_out_format=json "$@" > /dev/null 2>> "$out/stderr.log"
         done
     done
 done
@@ -137,17 +137,17 @@ def fmt(ns):
 names = sorted(set(times["old"]) | set(times["new"]))
 width = max([len(n) for n in names] + [9])
 print()
-print("%-*s  %12s  %12s  %14s" % (width, "benchmark", "old " + rev, "current", "current/old"))
+print("%-*s  %14s  %12s  %17s" % (width, "benchmark", "old " + rev, "current", "current/old"))
 for n in names:
     o, c = times["old"].get(n), times["new"].get(n)
     mo = statistics.median(o) if o else None
     mc = statistics.median(c) if c else None
     if mo is None:
-        print("%-*s  %12s  %12s  %14s" % (width, n, "absent", fmt(mc), "absent in " + rev))
+        print("%-*s  %14s  %12s  %17s" % (width, n, "absent", fmt(mc), "absent in " + rev))
     elif mc is None:
-        print("%-*s  %12s  %12s  %14s" % (width, n, fmt(mo), "absent", "removed"))
+        print("%-*s  %14s  %12s  %17s" % (width, n, fmt(mo), "absent", "removed"))
     else:
-        print("%-*s  %12s  %12s  %14.3f" % (width, n, fmt(mo), fmt(mc), mc / mo))
+        print("%-*s  %14s  %12s  %17.3f" % (width, n, fmt(mo), fmt(mc), mc / mo))
 print("\nmedian wall time over %d rounds per side; JSON in %s"
       % (max([len(v) for s in times.values() for v in s.values()] + [0]), out))
 EOF
