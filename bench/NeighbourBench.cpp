@@ -58,20 +58,31 @@ StillWater makeStillWater(std::int64_t n) {
     return w;
 }
 
-void setParticleCounters(benchmark::State& state, std::size_t n) {
+/// Every benchmark sets its OpenMP thread count from its second argument: the library's
+/// loops (permute, later the build) may be parallel, and the count must not leak from one
+/// benchmark to the next or depend on OMP_NUM_THREADS.
+int setThreads(const benchmark::State& state) {
+    const int threads = static_cast<int>(state.range(1));
+    omp_set_num_threads(threads);
+    return threads;
+}
+
+void setParticleCounters(benchmark::State& state, std::size_t n, int threads) {
     state.counters["particles/s"] = benchmark::Counter(
         static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["threads"] = threads;
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
 
 /// Binning alone (counting sort), from the unsorted generator order every iteration.
 void BM_CellListBuild(benchmark::State& state) {
     StillWater w = makeStillWater(state.range(0));
+    const int threads = setThreads(state);
     for (auto _ : state) {
         benchmark::DoNotOptimize(w.cells.build(w.set.position));
         benchmark::ClobberMemory();
     }
-    setParticleCounters(state, w.set.size());
+    setParticleCounters(state, w.set.size(), threads);
 }
 
 /// Reordering every field of the set by a cell order (the order of the first build()).
@@ -79,11 +90,12 @@ void BM_Permute(benchmark::State& state) {
     StillWater w = makeStillWater(state.range(0));
     w.cells.build(w.set.position);
     const std::vector<std::uint32_t> order = w.cells.order();
+    const int threads = setThreads(state);
     for (auto _ : state) {
         w.set.permute(order);
         benchmark::ClobberMemory();
     }
-    setParticleCounters(state, w.set.size());
+    setParticleCounters(state, w.set.size(), threads);
 }
 
 /// Binning plus reordering every field of the set, the per-step cost of keeping particles
@@ -92,12 +104,13 @@ void BM_Permute(benchmark::State& state) {
 void BM_BuildAndPermute(benchmark::State& state) {
     StillWater w = makeStillWater(state.range(0));
     const std::vector<Vector2> unsorted = w.set.position;
+    const int threads = setThreads(state);
     for (auto _ : state) {
         w.cells.build(unsorted);
         w.set.permute(w.cells.order());
         benchmark::ClobberMemory();
     }
-    setParticleCounters(state, w.set.size());
+    setParticleCounters(state, w.set.size(), threads);
 }
 
 /// Every particle visits its candidates in the three row ranges and counts those within the
@@ -107,8 +120,7 @@ void BM_NeighbourCount(benchmark::State& state) {
     w.cells.build(w.set.position);
     w.set.permute(w.cells.order());
     w.cells.build(w.set.position); // ranges for the sorted order (now the identity)
-    const int threads = static_cast<int>(state.range(1));
-    omp_set_num_threads(threads);
+    const int threads = setThreads(state);
 
     const std::vector<Vector2>& x = w.set.position;
     const CellList& cells = w.cells;
@@ -145,25 +157,23 @@ void BM_NeighbourCount(benchmark::State& state) {
     state.counters["threads"] = threads;
 }
 
+// Wall-clock time throughout: the CPU time of the main thread would hide the other
+// thread's work.
 BENCHMARK(BM_CellListBuild)
-    ->ArgName("N")
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+    ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Permute)
-    ->ArgName("N")
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+    ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuildAndPermute)
-    ->ArgName("N")
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+    ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
-// Wall-clock time: the CPU time of the main thread would hide the second thread's work.
 BENCHMARK(BM_NeighbourCount)
     ->ArgNames({"N", "threads"})
     ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
