@@ -19,6 +19,8 @@ CellList::CellList(const Vector2& lo, const Vector2& hi, double cellSize)
         throw Error("CellList: " + std::to_string(cells) + " cells is too many; domain box too "
                     "large for the smoothing length");
     }
+    maxX_ = nx_ - 2;
+    maxY_ = ny_ - 2;
     start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
 }
 

@@ -37,12 +37,14 @@ public:
     const Vector2& hi() const { return hi_; }
 
     /// Cell index of a point (clamped into the box).
+    /// Clamped in floating point before the conversion, so that far-away or NaN positions
+    /// are well defined (NaN lands in the first cell; the solver's checks report it).
     int cellOf(const Vector2& x) const {
-        int ix = static_cast<int>((x.x() - lo_.x()) * invCell_) + 1;
-        int iy = static_cast<int>((x.y() - lo_.y()) * invCell_) + 1;
-        ix = ix < 1 ? 1 : (ix > nx_ - 2 ? nx_ - 2 : ix);
-        iy = iy < 1 ? 1 : (iy > ny_ - 2 ? ny_ - 2 : iy);
-        return iy * nx_ + ix;
+        double fx = (x.x() - lo_.x()) * invCell_ + 1.0;
+        double fy = (x.y() - lo_.y()) * invCell_ + 1.0;
+        fx = fx >= 1.0 ? (fx < maxX_ ? fx : maxX_) : 1.0; // NaN compares false -> 1
+        fy = fy >= 1.0 ? (fy < maxY_ ? fy : maxY_) : 1.0;
+        return static_cast<int>(fy) * nx_ + static_cast<int>(fx);
     }
     std::uint32_t cellStart(int c) const { return start_[c]; }
 
@@ -61,6 +63,8 @@ private:
     Vector2 hi_ = Vector2::Zero();
     double cellSize_ = 1;
     double invCell_ = 1;
+    double maxX_ = 1; // nx - 2, the last inner cell, as a double
+    double maxY_ = 1;
     int nx_ = 0; // including the ghost ring
     int ny_ = 0;
     std::vector<std::uint32_t> start_; // nx*ny + 1

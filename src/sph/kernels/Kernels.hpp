@@ -25,8 +25,12 @@ public:
     static constexpr const char* name = "renormalisedGaussian";
     static constexpr double qMax = 3.0;
 
+    /// The cut is widened by a relative 1e-10 so that lattice nodes lying exactly on the
+    /// support circle (4 dx at h = 4/3 dx) are always inside, whatever the round-off: F does
+    /// not vanish at 3h (the kernel is C0), so including them or not must not depend on x vs y.
     explicit RenormalisedGaussian(double h)
-        : h_(h), invH2_(1.0 / (h * h)), support_(qMax * h), support2_(qMax * qMax * h * h) {
+        : h_(h), invH2_(1.0 / (h * h)), support_(qMax * h),
+          support2_(qMax * qMax * h * h * (1.0 + 1e-10)) {
         const double e9 = std::exp(-9.0);
         norm_ = 1.0 / (std::numbers::pi * h * h * (1.0 - 10.0 * e9));
         shift_ = e9;
@@ -41,7 +45,8 @@ public:
         if (r2 >= support2_) {
             return 0.0;
         }
-        return norm_ * (std::exp(-r2 * invH2_) - shift_);
+        const double w = std::exp(-r2 * invH2_) - shift_;
+        return w > 0 ? norm_ * w : 0.0;
     }
     double F(double r2) const {
         if (r2 >= support2_) {

@@ -375,7 +375,7 @@ TEST(CellList, OutsideParticlesAreCountedAndKeptInABorderCell) {
 // INT_MIN, so a particle far to the right or top lands in the *low* border cell. Harmless for
 // the pair loops (it is far from everything), but it is UB. Disabled until cellOf clamps in
 // double before converting; run with --gtest_also_run_disabled_tests.
-TEST(CellList, DISABLED_FarOutsideParticlesGoToTheirOwnSide) {
+TEST(CellList, FarOutsideParticlesGoToTheirOwnSide) {
     const Geometry g;
     CellList cells(g.lo, g.hi, g.cellSize);
     const std::vector<Vector2> x = {Vector2(1e12, 0.3), Vector2(0.3, 1e12)};

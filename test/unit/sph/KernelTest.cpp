@@ -193,8 +193,10 @@ template <class K> LatticeSums latticeSums(const K& k, double dx, const wcsph::V
     s.edgeMoment.setZero();
     const int m = static_cast<int>(std::ceil(k.support() / dx)) + 1;
     const double dx2 = dx * dx;
-    const double lo = k.support2() * (1.0 - 2e-12);
-    const double hi = k.support2() * (1.0 + 2e-12);
+    // Geometric support radius (support2() is the kernel's own, slightly widened cut).
+    const double s2 = k.support() * k.support();
+    const double lo = s2 * (1.0 - 2e-12);
+    const double hi = s2 * (1.0 + 2e-12);
     for (int a = -m; a <= m; ++a) {
         for (int b = -m; b <= m; ++b) {
             const wcsph::Vector2 xj = x0 + wcsph::Vector2(a * dx, b * dx);
@@ -264,6 +266,22 @@ TYPED_TEST(KernelTest, OnSupportNodesOfTheLattice) {
     EXPECT_NEAR(s.edgeMoment(0, 0), expected, 1e-9);
     EXPECT_NEAR(s.edgeMoment(1, 1), expected, 1e-9);
     EXPECT_NEAR(s.edgeMoment(0, 1), 0.0, 1e-15);
+}
+
+// The kernel's own cut includes the on-support lattice nodes along x and along y alike,
+// whatever round-off does to 16 dx^2 (the Gaussian's F does not vanish there).
+TEST(KernelCut, OnSupportNodesAreInsideAlongBothAxes) {
+    for (double dx : {0.001, 0.0025, 0.01, 0.0123}) {
+        const RenormalisedGaussian k(4.0 / 3.0 * dx);
+        const wcsph::Vector2 xi(0.3712, 1.0851);
+        const double rx2 = (xi - (xi + wcsph::Vector2(4 * dx, 0))).squaredNorm();
+        const double ry2 = (xi - (xi + wcsph::Vector2(0, 4 * dx))).squaredNorm();
+        EXPECT_LT(rx2, k.support2()) << "dx " << dx;
+        EXPECT_LT(ry2, k.support2()) << "dx " << dx;
+        EXPECT_EQ(k.F(rx2) != 0, k.F(ry2) != 0);
+        EXPECT_GE(k.W(rx2), 0.0);
+        EXPECT_LT(k.W(rx2), 1e-9 * k.W0());
+    }
 }
 
 // Both kernels reach 4 dx at the solver's ratio (3 * 4/3 and 2 * 2). Lattice nodes with
