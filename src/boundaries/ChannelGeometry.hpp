@@ -1,0 +1,114 @@
+#pragma once
+/// \file ChannelGeometry.hpp
+/// \brief Initial particle sets of a flat open channel and of a closed tank (jumpGenerate).
+///
+/// Geometry conventions (the solver and the buffers rely on them; doc/jumpGenerate.md):
+/// - Bed at y = 0, fluid domain x in [0, L], gravity along -y. Lattice spacing dx; fluid
+///   particles at ((i + 0.5) dx, (j + 0.5) dx) for the rows j with (j + 0.5) dx < depth, so
+///   that the free surface of the lattice lies at a whole number of dx.
+/// - Bed ghosts (kind wall): nWallLayers rows at y = -(k + 0.5) dx. In a channel they span the
+///   fluid, both buffers and nWallLayers more columns beyond each buffer end, so that the bed
+///   ghosts under the buffer ends still have a full kernel support. mirror = (x, +(k + 0.5) dx).
+/// - Channel inflow buffer (kind inlet): columns x = -(i + 0.5) dx, i < inflowLayers, rows below
+///   the upstream depth h1, velocity (U1, 0). Outflow buffer (kind outlet): x = L + (i + 0.5) dx,
+///   i < outflowLayers, rows below the downstream depth h2, velocity (U2, 0).
+/// - Channel fluid: upstream state for x < jumpPosition, downstream state for x >= jumpPosition.
+/// - Tank: walls of nWallLayers on the left (x < 0), right (x > L) and bottom (y < 0),
+///   corner blocks included, side walls up to wallHeight. Mirrors: left (-a, y) -> (a, y),
+///   right (L + a, y) -> (L - a, y), bottom (x, -b) -> (x, b), corners through the corner
+///   point: (-a, -b) -> (a, b), (L + a, -b) -> (L - a, b). Still water of depth H, at rest;
+///   an optional column of depth h0 for x < column length (wet-bed dam break).
+/// - Hydrostatics with the linear EOS: p = rho0 g (d - y) with d the depth of the column the
+///   particle stands in (for a ghost: the column of its mirror; y < 0 below the bed),
+///   clipped at 0 above the surface; rho = rho0 + p / c0^2; mass = rho dx^2 (per unit width).
+///   Velocities of ghosts are zero (the solver overwrites them).
+/// - ids 0..N-1 in the order walls, inlet, fluid, outlet.
+/// No dictionary here: jumpGenerate parses system/jumpGenerateDict into these specs.
+
+#include "core/Types.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <optional>
+
+namespace wcsph::boundaries {
+
+/// A uniform open-channel state: depth [m] and horizontal velocity [m/s].
+struct FlowState {
+    Scalar depth = 0;
+    Scalar velocity = 0;
+};
+
+/// Fluid and EOS constants shared by both generators.
+struct HydrostaticParams {
+    Scalar rho0 = 1000; ///< reference density [kg/m3]
+    Scalar g = 9.81;    ///< |g| [m/s2], gravity along -y
+    Scalar c0 = 10;     ///< numerical sound speed [m/s]
+};
+
+struct ChannelSpec {
+    Scalar dx = 0.001;        ///< lattice spacing [m]
+    Scalar length = 1.4;      ///< fluid domain length L [m]; rounded to a whole number of dx
+    Scalar jumpPosition = 0.7; ///< x of the initial depth step [m]
+    FlowState upstream;       ///< (h1, U1), also the inflow buffer state
+    FlowState downstream;     ///< (h2, U2), also the outflow buffer state
+    int nWallLayers = 4;
+    int inflowLayers = 4;
+    int outflowLayers = 4;
+    HydrostaticParams fluid;
+};
+
+/// A column of still water held at x < length at the start of a dam-break run.
+struct DamColumn {
+    Scalar length = 0; ///< [m], measured from the left wall
+    Scalar depth = 0;  ///< h0 [m]
+};
+
+struct TankSpec {
+    Scalar dx = 0.0025;   ///< lattice spacing [m]
+    Scalar length = 0.2;  ///< inner length L [m]; rounded to a whole number of dx
+    Scalar depth = 0.1;   ///< still-water depth H (h1 of a dam break) [m]
+    Scalar wallHeight = 0; ///< side-wall height [m]; <= 0: defaultWallHeight()
+    std::optional<DamColumn> column;
+    int nWallLayers = 4;
+    HydrostaticParams fluid;
+};
+
+/// An axis-aligned box [min, max].
+struct Box {
+    Vector2 min = Vector2::Zero();
+    Vector2 max = Vector2::Zero();
+};
+
+// ---- lattice helpers ----
+
+/// Number of lattice rows j >= 0 with (j + 0.5) dx < depth (round-off tolerant).
+int latticeRows(Scalar depth, Scalar dx);
+/// Number of whole dx in a length (nearest integer, at least 1).
+int latticeColumns(Scalar length, Scalar dx);
+
+// ---- hydraulics used by the generator's summary ----
+
+/// Froude number U / sqrt(g h).
+Scalar froudeNumber(Scalar velocity, Scalar depth, Scalar g);
+/// Belanger's conjugate depth h2 = h1/2 (sqrt(1 + 8 Fr1^2) - 1).
+Scalar belangerDepth(Scalar h1, Scalar velocity1, Scalar g);
+/// Largest wave speed |U| + sqrt(g h) over the two channel states.
+Scalar channelWaveSpeed(const FlowState& up, const FlowState& down, Scalar g);
+/// Largest speed of a tank: sqrt(g H), or sqrt(2 g h0) of a falling dam-break column.
+Scalar tankWaveSpeed(Scalar depth, const std::optional<DamColumn>& column, Scalar g);
+/// 1.5 times the largest depth, rounded up to a whole number of dx.
+Scalar defaultWallHeight(const TankSpec& spec);
+
+// ---- generators ----
+
+/// The particles of a channel case (throws wcsph::Error on an inconsistent spec).
+ParticleSet generateChannel(const ChannelSpec& spec);
+/// The particles of a closed tank, with the dam-break column if given.
+ParticleSet generateTank(const TankSpec& spec);
+
+/// The solver's cell-grid box: every particle with a margin of dx, and up to at least
+/// max(3 * largest depth, top), rounded up to a whole dx, so that splashes stay inside.
+Box channelDomain(const ChannelSpec& spec, Scalar top);
+Box tankDomain(const TankSpec& spec);
+
+} // namespace wcsph::boundaries

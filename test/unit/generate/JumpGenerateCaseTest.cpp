@@ -1,0 +1,224 @@
+/// Unit tests of jumpGenerate's dictionary handling: defaults, derived states, c0, validation
+/// errors with file:line:keyword, and the particleProperties it writes read back.
+
+#include "JumpGenerateCase.hpp"
+
+#include "core/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+using namespace wcsph;
+using namespace wcsph::jumpGenerate;
+using io::Dictionary;
+
+namespace {
+
+const char* physical = "rho0 1000;\ng (0 -9.81 0);\nnu 1e-06;\n";
+
+const char* fullJump = R"(
+type channel;
+dx 0.001;
+length 1.4;
+height 0.05;
+jumpPosition 0.7;
+upstream { depth 0.01; velocity 0.589; }
+downstream { velocity 0.268; }
+)";
+
+GenerateInput parse(const std::string& gen, const std::string& phys = physical) {
+    return parseInput(Dictionary::parse(gen, "system/jumpGenerateDict"),
+                      Dictionary::parse(phys, "constant/physicalProperties"), nullptr, nullptr);
+}
+
+/// The message of the InputError thrown by parsing 'gen' (empty when none).
+std::string errorOf(const std::string& gen, const std::string& phys = physical) {
+    try {
+        parse(gen, phys);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+    const auto pos = s.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    return s.replace(pos, from.size(), to);
+}
+
+} // namespace
+
+TEST(JumpGenerateInput, fullJumpDerivedStates) {
+    const GenerateInput in = parse(fullJump);
+    EXPECT_EQ(in.type, CaseType::channel);
+    EXPECT_DOUBLE_EQ(in.channel.length, 1.4);
+    EXPECT_EQ(in.channel.nWallLayers, 4);
+    EXPECT_EQ(in.channel.inflowLayers, 4);
+    EXPECT_EQ(in.channel.outflowLayers, 4);
+    // Downstream depth from Belanger, velocity as given.
+    EXPECT_FALSE(in.downstreamDepthGiven);
+    EXPECT_NEAR(in.channel.downstream.depth, 0.022057, 1e-5);
+    EXPECT_DOUBLE_EQ(in.channel.downstream.velocity, 0.268);
+    // c0 = 10 x max(U + sqrt(g h)) over both states.
+    const double w = std::max(0.589 + std::sqrt(9.81 * 0.01),
+                              0.268 + std::sqrt(9.81 * in.channel.downstream.depth));
+    EXPECT_NEAR(in.c0, 10 * w, 1e-12);
+    EXPECT_NEAR(in.h(), 0.001 * 4.0 / 3.0, 1e-15);
+    const ChannelHydraulics hy = channelHydraulics(in);
+    EXPECT_NEAR(hy.continuityDepth, 0.01 * 0.589 / 0.268, 1e-15);
+    EXPECT_LT(hy.relativeDifference, 0.02);
+}
+
+TEST(JumpGenerateInput, continuityVelocityWhenOnlyDepthGiven) {
+    const GenerateInput in =
+        parse(replaced(fullJump, "downstream { velocity 0.268; }", "downstream { depth 0.02; }"));
+    EXPECT_DOUBLE_EQ(in.channel.downstream.depth, 0.02);
+    EXPECT_NEAR(in.channel.downstream.velocity, 0.01 * 0.589 / 0.02, 1e-15);
+}
+
+TEST(JumpGenerateInput, givenSoundSpeedAndSchemes) {
+    const Dictionary gen = Dictionary::parse(std::string(fullJump) + "c0 12;\n", "gen");
+    const Dictionary phys = Dictionary::parse(physical, "phys");
+    const Dictionary schemes = Dictionary::parse("kernel wendlandC2;\nhByDx 2;\n", "schemes");
+    const Dictionary control = Dictionary::parse(
+        "application wcsphFoam;\nwriteFormat binary;\nwritePrecision 8;\ndeltaT 1e-5;\n", "cd");
+    const GenerateInput in = parseInput(gen, phys, &schemes, &control);
+    EXPECT_TRUE(in.c0Given);
+    EXPECT_DOUBLE_EQ(in.c0, 12);
+    EXPECT_DOUBLE_EQ(in.hByDx, 2);
+    EXPECT_EQ(in.format, io::WriteFormat::binary);
+    EXPECT_EQ(in.precision, 8);
+    EXPECT_DOUBLE_EQ(in.deltaT, 1e-5);
+}
+
+TEST(JumpGenerateInput, tankWithColumn) {
+    const GenerateInput in = parse(R"(
+type tank;
+dx 0.001;
+length 2.5;
+depth 0.01;
+column { length 0.5; depth 0.02; }
+)");
+    EXPECT_EQ(in.type, CaseType::tank);
+    ASSERT_TRUE(in.tank.column.has_value());
+    EXPECT_DOUBLE_EQ(in.tank.column->depth, 0.02);
+    EXPECT_NEAR(in.tank.wallHeight, 0.03, 1e-15);
+    EXPECT_NEAR(in.c0, 10 * std::sqrt(2 * 9.81 * 0.02), 1e-12);
+}
+
+TEST(JumpGenerateInput, errorsNameFileLineAndKeyword) {
+    // dx on line 3 of the text (the raw string starts with a newline).
+    EXPECT_NE(errorOf(replaced(fullJump, "dx 0.001;", "dx -0.001;"))
+                  .find("system/jumpGenerateDict:3: dx:"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced(fullJump, "dx 0.001;", "dx 0;")).find("dx"), std::string::npos);
+    EXPECT_NE(errorOf(replaced(fullJump, "velocity 0.589", "velocity -0.5")).find("velocity"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced(fullJump, "depth 0.01;", "depth 0.06;")).find("channel height"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced(fullJump, "jumpPosition 0.7", "jumpPosition 1.5"))
+                  .find("jumpPosition"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced(fullJump, "length 1.4", "length -1")).find("length"),
+              std::string::npos);
+    EXPECT_NE(errorOf(std::string(fullJump) + "inflow { layers 0; }\n").find("layers"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced(fullJump, "type channel", "type flume")).find("type"),
+              std::string::npos);
+    // Unknown keyword, with a suggestion.
+    const std::string unknown = errorOf(replaced(fullJump, "jumpPosition", "jumpPositon"));
+    EXPECT_NE(unknown.find("jumpPositon"), std::string::npos);
+    EXPECT_NE(unknown.find("jumpPosition"), std::string::npos);
+    // A tank key in a channel.
+    EXPECT_NE(errorOf(std::string(fullJump) + "wallHeight 0.1;\n").find("wallHeight"),
+              std::string::npos);
+    // Gravity not along -y, and a missing rho0, name physicalProperties.
+    EXPECT_NE(errorOf(fullJump, "rho0 1000;\ng (0 9.81);\n").find("constant/physicalProperties"),
+              std::string::npos);
+    EXPECT_NE(errorOf(fullJump, "g (0 -9.81);\n").find("rho0"), std::string::npos);
+    // A depth too small for one lattice row.
+    EXPECT_NE(errorOf(replaced(fullJump, "depth 0.01;", "depth 0.0004;")).find("depth"),
+              std::string::npos);
+    // Both c0 and soundSpeedFactor.
+    EXPECT_NE(errorOf(std::string(fullJump) + "c0 10;\nsoundSpeedFactor 10;\n").find("c0"),
+              std::string::npos);
+    // A dx that would give billions of particles.
+    EXPECT_NE(errorOf(replaced(fullJump, "dx 0.001;", "dx 1e-7;")).find("particles"),
+              std::string::npos);
+}
+
+TEST(JumpGenerateInput, propertiesTextReadsBack) {
+    const GenerateInput in = parse(fullJump);
+    const ParticleSet ps = generate(in);
+    const Dictionary props =
+        Dictionary::parse(particlePropertiesText(in, ps), "constant/particleProperties");
+    EXPECT_EQ(props.get<std::string>("type"), "channel");
+    EXPECT_DOUBLE_EQ(props.get<double>("dx"), 0.001);
+    EXPECT_DOUBLE_EQ(props.get<double>("c0"), in.c0); // shortest round-trip text
+    EXPECT_EQ(props.get<int>("nWallLayers"), 4);
+    const Dictionary& inflow = props.subDict("inflow");
+    EXPECT_DOUBLE_EQ(inflow.get<double>("xStart"), -0.004);
+    EXPECT_DOUBLE_EQ(inflow.get<double>("xEnd"), 0);
+    EXPECT_DOUBLE_EQ(inflow.get<double>("velocity"), 0.589);
+    const Dictionary& outflow = props.subDict("outflow");
+    EXPECT_DOUBLE_EQ(outflow.get<double>("xStart"), 1.4);
+    EXPECT_NEAR(outflow.get<double>("xEnd"), 1.404, 1e-12);
+    const Dictionary& domain = props.subDict("domain");
+    const Vector2 lo = domain.get<Vector2>("min");
+    const Vector2 hi = domain.get<Vector2>("max");
+    for (const Vector2& x : ps.position) {
+        EXPECT_GT(x.x(), lo.x());
+        EXPECT_GT(x.y(), lo.y());
+        EXPECT_LT(x.x(), hi.x());
+        EXPECT_LT(x.y(), hi.y());
+    }
+    EXPECT_GE(hi.y(), 3 * in.channel.downstream.depth);
+    EXPECT_EQ(props.subDict("particles").get<Label>("total"), static_cast<Label>(ps.size()));
+    EXPECT_NEAR(props.get<double>("BelangerDepth"), in.channel.downstream.depth, 1e-15);
+}
+
+TEST(JumpGenerateInput, summaryWarnsOnDepthMismatch) {
+    const GenerateInput ok = parse(fullJump);
+    EXPECT_EQ(summaryText(ok, generate(ok)).find("Warning"), std::string::npos);
+    const GenerateInput bad = parse(replaced(fullJump, "velocity 0.268", "velocity 0.2"));
+    const std::string s = summaryText(bad, generate(bad));
+    EXPECT_NE(s.find("--> wcsph Warning :"), std::string::npos);
+    EXPECT_NE(s.find("Fr1 = 1.88"), std::string::npos);
+}
+
+TEST(JumpGenerateCase, writesAndRefusesToOverwrite) {
+    namespace fs = std::filesystem;
+    const fs::path dir =
+        fs::temp_directory_path() / ("jumpGenerateCaseTest-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "constant");
+    const GenerateInput in = parse(
+        replaced(replaced(fullJump, "length 1.4", "length 0.05"), "jumpPosition 0.7",
+                 "jumpPosition 0.02"));
+    const ParticleSet ps = generate(in);
+    writeCase(dir, in, ps, false);
+    EXPECT_TRUE(fs::exists(dir / "0" / "particles" / "positions"));
+    EXPECT_TRUE(fs::exists(dir / "0" / "uniform" / "time"));
+    EXPECT_TRUE(fs::exists(dir / "constant" / "particleProperties"));
+    const ParticleSet back = io::readParticles(dir / "0" / "particles");
+    EXPECT_EQ(back.size(), ps.size());
+    EXPECT_EQ(back.count(ParticleKind::inlet), ps.count(ParticleKind::inlet));
+    try {
+        writeCase(dir, in, ps, false);
+        ADD_FAILURE() << "0/ overwritten without -overwrite";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("-overwrite"), std::string::npos);
+    }
+    EXPECT_NO_THROW(writeCase(dir, in, ps, true));
+    const Dictionary t = Dictionary::read(dir / "0" / "uniform" / "time");
+    EXPECT_DOUBLE_EQ(t.get<double>("value"), 0);
+    EXPECT_GT(t.get<double>("deltaT"), 0);
+    fs::remove_all(dir);
+}
