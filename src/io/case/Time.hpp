@@ -64,10 +64,14 @@ public:
     std::string nameOf(Scalar t) const;
     const TimeState& state() const { return state_; }
 
-    /// Keep going? False once value >= endTime (to round-off) or after a writeNow stop.
+    /// Keep going? False once value reaches endTime (advance() lands on it exactly), or
+    /// after a stop (requestWriteNow, stopAt writeNow/noWriteNow/nextWrite).
+    /// Unlike OpenFOAM, endTime is always reached exactly and always written (unless
+    /// stopAt noWriteNow), whatever the writeControl: a run never ends unsaved.
     bool running() const;
-    /// dtStable limited by maxDeltaT, endTime and (adjustableRunTime) the next write time,
-    /// avoiding a sliver step: if the remainder is < 1.5 dt, split it into two halves.
+    /// dtStable (or the controlDict deltaT when adjustTimeStep is off) limited by maxDeltaT,
+    /// endTime and (adjustableRunTime) the next write time k*writeInterval, avoiding a
+    /// sliver step: if the remainder r is below 1.5 dt but above dt, the step is r/2.
     Scalar adjustDeltaT(Scalar dtStable) const;
     /// value += dt (snapped exactly onto a write time / endTime when dt was clipped to it).
     void advance(Scalar dt);
@@ -77,7 +81,15 @@ public:
     /// (signal handlers call this through an atomic flag).
     void requestWriteNow();
     /// After a write: remove older time folders beyond purgeWrite (never the start folder 0).
+    /// purgeWrite N > 0 keeps the newest N folders written by this run; the start folder of
+    /// the run and 0 are never removed. Call it after each write (it records the write).
     void purge();
+    /// The next write time k*writeInterval (runTime and adjustableRunTime), else endTime.
+    Scalar nextWriteTime() const;
+    StopAt stopAt() const { return stopAt_; }
+    TimeFormat timeFormat() const { return timeFormat_; }
+    int timePrecision() const { return timePrecision_; }
+    int purgeWrite() const { return purgeWrite_; }
 
     WriteFormat writeFormat() const { return writeFormat_; }
     int writePrecision() const { return writePrecision_; }
@@ -118,7 +130,10 @@ private:
     bool writeTime_ = false;
     bool stopRequested_ = false;
     Label lastWriteIndex_ = 0;  ///< for runTime/adjustableRunTime: index k of the last write time k*interval
-    double clockStart_ = 0;
+    double clockStart_ = 0;     ///< wall clock [s] at construction, for clockTime
+    double cpuStart_ = 0;       ///< process CPU time [s] at construction, for cpuTime
+    bool stopped_ = false;      ///< a stop condition was met: running() is false
+    std::string lastWrittenName_; ///< for growing timePrecision when names would collide
     std::vector<std::string> written_; ///< folders written by this run, for purgeWrite
 };
 

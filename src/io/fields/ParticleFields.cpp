@@ -1,6 +1,7 @@
 #include "io/fields/ParticleFields.hpp"
 
 #include "core/Error.hpp"
+#include "io/dictionary/Dictionary.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -34,31 +35,26 @@ const char* className(FieldClass c) {
 }
 
 constexpr const char* kArch = "LSB;label=64;scalar=64";
-constexpr const char* kRule =
-    "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n";
 constexpr const char* kFooter =
     "// ************************************************************************* //\n";
 
+/// The FoamFile header shared with the dictionaries the tools write, plus 'arch' for binary
+/// (OpenFOAM adds it on binary writes; readers use it to know the label and scalar size).
 std::string fieldHeader(WriteFormat format, FieldClass cls, const std::string& location,
                         const std::string& object) {
-    std::ostringstream os;
-    os << "/*--------------------------------*- C++ -*----------------------------------*\\\n"
-       << "| wcsphFoam: weakly-compressible SPH for free-surface open-channel flow       |\n"
-       << "\\*---------------------------------------------------------------------------*/\n"
-       << "FoamFile\n{\n"
-       << "    version     2.0;\n"
-       << "    format      " << (format == WriteFormat::binary ? "binary" : "ascii") << ";\n";
-    if (format == WriteFormat::binary) {
-        os << "    arch        \"" << kArch << "\";\n";
+    const bool bin = format == WriteFormat::binary;
+    std::string h = foamFileHeader(bin ? "binary" : "ascii", className(cls), location, object);
+    if (bin) {
+        const std::string formatLine = "    format      binary;\n";
+        const auto at = h.find(formatLine);
+        const std::string arch = std::string("    arch        \"") + kArch + "\";\n";
+        if (at != std::string::npos) {
+            h.insert(at + formatLine.size(), arch);
+        } else {
+            h.insert(h.find("FoamFile\n{\n") + 11, arch);
+        }
     }
-    os << "    class       " << className(cls) << ";\n";
-    if (!location.empty()) {
-        os << "    location    \"" << location << "\";\n";
-    }
-    os << "    object      " << object << ";\n"
-       << "}\n"
-       << kRule << "\n";
-    return os.str();
+    return h;
 }
 
 /// Open for writing with a large buffer; the values are written one by one.

@@ -4,6 +4,7 @@
 #include "io/case/TimeFolder.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -91,11 +92,11 @@ std::string xmlUnescape(const std::string& s) {
     return out;
 }
 
-/// Shortest decimal text that reads back to the same double.
+/// Shortest decimal text that reads back to the same double (0.3, not 0.29999999999999999).
 std::string exactText(double v) {
-    std::ostringstream os;
-    os << std::setprecision(std::numeric_limits<double>::max_digits10) << v;
-    return os.str();
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof(buf), v);
+    return std::string(buf, res.ptr);
 }
 
 /// Value of attribute 'name' in the element text 'elem'; false when absent.

@@ -191,7 +191,7 @@ TEST_F(Vtk, PvdIsRewrittenAndExtendedAfterRestart) {
     }
     const std::string first = slurp(pvd);
     EXPECT_NE(first.find("<VTKFile type=\"Collection\""), std::string::npos);
-    EXPECT_NE(first.find("<DataSet timestep=\"0.050000000000000003\" group=\"\" part=\"0\" "
+    EXPECT_NE(first.find("<DataSet timestep=\"0.05\" group=\"\" part=\"0\" "
                          "file=\"particles_000013.vtp\"/>"),
               std::string::npos)
         << first;
