@@ -16,6 +16,49 @@
 ///   throw d.error("endTime", "must be greater than startTime");   // file:line: endTime: ...
 /// Errors are wcsph::InputError "file:line: keyword: message", e.g.
 ///   system/controlDict:12: endTime: expected a number, found 'abc'
+///
+/// Syntax (OpenFOAM's, with two deliberate differences marked [strict]):
+///   - `keyword value;`, `keyword { ... }`, `//` and `/* */` comments, banner comments; the
+///     FoamFile header is kept (subDict("FoamFile")) but not listed by keys()/checkKeys().
+///   - Keywords are words or "quoted strings" (quoted regex keys are stored as plain keys and
+///     never matched as patterns). Words starting with a letter may hold balanced
+///     parentheses (div(phi,U)).
+///   - Values: words and numbers, "strings" (escapes \" and \\; a string ends on its line),
+///     lists ( ... ) with an optional size N( ... ), nested lists ((0.1 0) (0.5 0)), list
+///     elements in { }, dimensions [0 2 -1 0 0 0 0], verbatim #{ ... #} blocks.
+///   - Macros, expanded while reading from the entries read so far: $name (searched from the
+///     current scope outwards), $sub.name, $sub/name, ${sub/name}, $..name (parent scope,
+///     one more '.' per level up), $:name or $/name (top level); `key $sub;` copies a
+///     sub-dictionary; `$sub;` merges its entries into the current scope, and later entries
+///     may override merged ones.
+///   - Directives: #include "file" (relative to the including file; $VAR, <case>,
+///     <system>, <constant> expanded; missing or recursive includes are errors),
+///     #sinclude / #includeIfPresent (silent when missing), #includeEtc / #sincludeEtc
+///     (searched in $WCSPH_PROJECT_DIR/etc, then $WM_PROJECT_DIR/etc), #includeFunc lines
+///     ignored, #inputMode ignored, #remove key or #remove (k1 k2). Others (#calc, #eval,
+///     #codeStream ...) are errors.
+///   - Value rule [strict]: a value is a sequence of items, each a token, a list (with its
+///     size prefix) or a [dimension set]. Every item must start on the line where the
+///     previous item, or the keyword, ends; only a list or its size prefix may start on a
+///     later line (as OpenFOAM writes long lists). So `a 1\nb 2;` is the error
+///     "a: missing ';' after value (found 'b' on line 2)" where OpenFOAM would silently
+///     read a = "1 b 2". Several items on one line (`Gauss linear`, `uniform 0`) are kept;
+///     the typed getters accept one token, one list, or a dimensioned value
+///     ([dims] number, or name [dims] number: get<double> takes the number).
+///   - Duplicate keywords [strict] are errors ("duplicate keyword 'endTime' (first defined
+///     on line 2)") where OpenFOAM keeps the last one; only entries that came from a `$sub;`
+///     merge may be overridden.
+///   - A ';' right after a closing '}' is tolerated; other stray ';', ')' or '}' are errors.
+///   - Limits: nesting of { } and ( ) deeper than 256 levels, #include deeper than 32 files
+///     more than 1e6 tokens after macro expansion and files over 64 MiB are errors (protects
+///     against stack exhaustion, exponential macro growth and reading a device by mistake).
+/// Typed access: numbers are plain decimal/scientific (a leading '+' allowed, NaN/Inf
+/// rejected); integers reject fractions; switches are on/off yes/no true/false y/n t/f none
+/// (lower case, as OpenFOAM); Vector2 is (x y) or (x y 0) (a non-zero z is an error).
+/// Sub-dictionaries returned by subDict() are owned by the parent and stay valid until the
+/// parent is modified by set()/setDict() with the same key, or destroyed. They are built on
+/// first use, so concurrent subDict() calls on one object from several threads are not safe.
+/// Copies are deep (a copy never shares entries with its source).
 
 #include "core/Error.hpp"
 #include "core/Types.hpp"
@@ -61,9 +104,12 @@ public:
     /// Typed access. Supported T: double, float, int, long, long long (Label), unsigned,
     /// std::size_t, bool, std::string, Vector2, std::vector<double>, std::vector<int>,
     /// std::vector<Label>, std::vector<std::string>, std::vector<Vector2>.
-    /// Missing key: "file:line: key: keyword not found in dictionary 'scope'".
+    /// Missing key: "file:line: key: keyword not found in dictionary 'scope'" (the line of the
+    /// sub-dictionary); at the top level "file: key: keyword not found in top-level dictionary".
     template <class T> T get(const std::string& key) const;
     template <class T> T getOrDefault(const std::string& key, const T& deflt) const;
+    /// getOrDefault("writeFormat", "ascii") without spelling out std::string.
+    std::string getOrDefault(const std::string& key, const char* deflt) const;
 
     const Dictionary& subDict(const std::string& key) const;
     /// Sub-dictionary if present, else an empty one (same file name and scope).
