@@ -377,3 +377,30 @@ TEST_F(FieldFiles, MirrorIsOptionalOthersAreNot) {
     EXPECT_NE(errorOf([&] { readParticles(dir_ / "nothing"); }).find("no particle directory"),
               std::string::npos);
 }
+
+TEST_F(FieldFiles, DamagedFilesGiveInputErrorsOnly) {
+    // Every prefix of a valid file, and files with one byte changed, must either read or
+    // throw InputError: no crash, no other exception, no huge allocation.
+    std::vector<Vector2> v = {Vector2(1, 2), Vector2(3, 4), Vector2(5, 6)};
+    std::mt19937 rng(3);
+    for (const auto& opt : {ascii(), binary()}) {
+        writeVectorField(dir_ / "U", v, opt);
+        const std::string good = slurp(dir_ / "U");
+        for (std::size_t n = 0; n < good.size(); n += 3) {
+            spit(dir_ / "U", good.substr(0, n));
+            try {
+                readVectorField(dir_ / "U");
+            } catch (const InputError&) {
+            }
+        }
+        for (int k = 0; k < 300; ++k) {
+            std::string bad = good;
+            bad[rng() % bad.size()] = static_cast<char>(rng() % 256);
+            spit(dir_ / "U", bad);
+            try {
+                readVectorField(dir_ / "U");
+            } catch (const InputError&) {
+            }
+        }
+    }
+}

@@ -114,5 +114,38 @@ TEST_F(ParticlesToVtk, Errors) {
     EXPECT_EQ(run("-time 0"), 1);
     EXPECT_NE(log().find("0/particles/rho:1: missing FoamFile header"), std::string::npos)
         << log();
-    EXPECT_FALSE(fs::exists(case_ / "VTK" / "particles_000000.vtp"));
+    EXPECT_FALSE(fs::exists(case_ / "VTK")); // nothing written into the case
+}
+
+TEST_F(ParticlesToVtk, ParaViewReadsTheFiles) {
+    // Optional: only where ParaView's Python is installed (apt-get install python3-paraview).
+    if (std::system("command -v pvpython > /dev/null 2>&1") != 0) {
+        GTEST_SKIP() << "pvpython not installed";
+    }
+    makeTimes();
+    ASSERT_EQ(run(""), 0) << log();
+    std::ofstream(case_ / "check.py")
+        << "import sys\n"
+           "from paraview.simple import OpenDataFile, UpdatePipeline\n"
+           "r = OpenDataFile(sys.argv[1])\n"
+           "print('reader', r.GetXMLName())\n"
+           "print('times', ' '.join('%g' % t for t in r.TimestepValues))\n"
+           "UpdatePipeline(time=r.TimestepValues[-1], proxy=r)\n"
+           "i = r.GetDataInformation()\n"
+           "print('points', i.GetNumberOfPoints(), 'cells', i.GetNumberOfCells())\n"
+           "print('arrays', ' '.join(sorted(r.PointData.keys())))\n"
+           "print('x', '%g %g' % r.GetDataInformation().GetBounds()[0:2])\n";
+    const std::string cmd = "pvpython '" + (case_ / "check.py").string() + "' '" +
+                            (case_ / "VTK" / "particles.pvd").string() + "' > '" +
+                            (case_ / "pv.log").string() + "' 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    std::ifstream is(case_ / "pv.log");
+    std::stringstream ss;
+    ss << is.rdbuf();
+    const std::string out = ss.str();
+    EXPECT_NE(out.find("reader PVDReader"), std::string::npos) << out;
+    EXPECT_NE(out.find("times 0 0.1 0.2"), std::string::npos) << out;
+    EXPECT_NE(out.find("points 11 cells 11"), std::string::npos) << out; // one vertex each
+    EXPECT_NE(out.find("arrays U id kind mass p rho"), std::string::npos) << out;
+    EXPECT_NE(out.find("x 0.2 0.3"), std::string::npos) << out;
 }

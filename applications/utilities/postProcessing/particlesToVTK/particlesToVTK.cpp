@@ -66,7 +66,6 @@ int run(const Args& args) {
     }
     const auto entries = indexTimes(caseDir, all);
     const fs::path vtkDir = caseDir / "VTK";
-    fs::create_directories(vtkDir);
     io::PvdCollection pvd(vtkDir / "particles.pvd");
 
     std::size_t written = 0;
@@ -80,6 +79,7 @@ int run(const Args& args) {
             continue;
         }
         const ParticleSet ps = io::readParticles(particles);
+        fs::create_directories(vtkDir); // only now: a case with bad input gets nothing
         const std::string file = io::vtpFileName(it->index);
         io::writeVtp(vtkDir / file, ps, it->value);
         pvd.add(it->value, file);
