@@ -30,15 +30,19 @@ public:
 
     static std::string format(const std::string& file, int line, const std::string& keyword,
                               const std::string& message) {
-        std::string s = file;
+        // Built with append (not operator+ chains): GCC 12 -O3 warns -Wrestrict falsely on those.
+        std::string s;
+        s.reserve(file.size() + keyword.size() + message.size() + 16);
+        s.append(file);
         if (line > 0) {
-            s += ":" + std::to_string(line);
+            s.append(":").append(std::to_string(line));
         }
-        s += ": ";
+        s.append(": ");
         if (!keyword.empty()) {
-            s += keyword + ": ";
+            s.append(keyword).append(": ");
         }
-        return s + message;
+        s.append(message);
+        return s;
     }
 
 private:

@@ -317,7 +317,11 @@ std::string len(Scalar v) {
     return os.str();
 }
 
-std::string lenVec(const Vector2& v) { return "(" + len(v.x()) + " " + len(v.y()) + ")"; }
+std::string lenVec(const Vector2& v) {
+    std::ostringstream os;
+    os << std::setprecision(15) << '(' << v.x() << ' ' << v.y() << ')';
+    return os.str();
+}
 
 Dictionary stateDict(const boundaries::FlowState& s) {
     Dictionary d;

@@ -1,0 +1,319 @@
+#include "SampleSettings.hpp"
+
+#include "core/Error.hpp"
+#include "sampling/Hydraulics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wcsph::jumpSample {
+
+namespace fs = std::filesystem;
+using io::Dictionary;
+
+const char* reportName(ReportType t) {
+    switch (t) {
+    case ReportType::jump:
+        return "jump";
+    case ReportType::tank:
+        return "tank";
+    case ReportType::damBreak:
+        return "damBreak";
+    }
+    return "?";
+}
+
+const std::vector<std::string>& topLevelKeys() {
+    static const std::vector<std::string> keys = {
+        "report", "sections", "averaging", "upstream", "downstream", "profile",
+        "discharge", "jump", "damBreak", "tank", "plots"};
+    return keys;
+}
+
+namespace {
+
+/// A positive number (error names the entry otherwise).
+Scalar positive(const Dictionary& d, const std::string& key, Scalar deflt) {
+    const Scalar v = d.getOrDefault<Scalar>(key, deflt);
+    if (!(v > 0)) {
+        throw d.error(key, "must be positive, found " + std::to_string(v));
+    }
+    return v;
+}
+
+/// from/to of a range sub-dictionary, checked to be increasing.
+sampling::XRange range(const Dictionary& parent, const std::string& key,
+                       sampling::XRange deflt) {
+    if (!parent.found(key)) {
+        return deflt;
+    }
+    if (!parent.isDict(key)) {
+        throw parent.error(key, "expected a sub-dictionary { from X; to Y; }");
+    }
+    const Dictionary& d = parent.subDict(key);
+    d.checkKeys({"from", "to"});
+    sampling::XRange r{d.getOrDefault<Scalar>("from", deflt.from),
+                       d.getOrDefault<Scalar>("to", deflt.to)};
+    if (!(r.to > r.from)) {
+        throw d.error(d.found("to") ? "to" : "from", "the range must have to > from (from " +
+                                                         std::to_string(r.from) + ", to " +
+                                                         std::to_string(r.to) + ")");
+    }
+    return r;
+}
+
+Averaging parseAveraging(const Dictionary& dict, ReportType type) {
+    Averaging a;
+    a.file = dict.fileName();
+    a.line = dict.line("averaging");
+    if (!dict.found("averaging")) {
+        // Tank: the state at the end of the run; dam break: the second half (the bore has
+        // run several h0 by then); jump: the last quarter, as issue 4 measures it.
+        a.mode = type == ReportType::tank ? Averaging::Mode::lastTime
+                                          : Averaging::Mode::lastFraction;
+        a.fraction = type == ReportType::damBreak ? 0.5 : 0.25;
+        return a;
+    }
+    if (!dict.isDict("averaging")) {
+        throw dict.error("averaging", "expected a sub-dictionary: { lastFraction 0.25; }, "
+                                      "{ startTime 12; endTime 16; } or { lastTime yes; }");
+    }
+    const Dictionary& d = dict.subDict("averaging");
+    d.checkKeys({"lastFraction", "startTime", "endTime", "lastTime"});
+    a.line = d.line("lastFraction");
+    const bool fraction = d.found("lastFraction");
+    const bool interval = d.found("startTime") || d.found("endTime");
+    const bool last = d.getOrDefault<bool>("lastTime", false);
+    if (int(fraction) + int(interval) + int(last) > 1) {
+        throw d.error(fraction ? "lastFraction" : "startTime",
+                      "give one of lastFraction, startTime/endTime or lastTime");
+    }
+    if (last) {
+        a.mode = Averaging::Mode::lastTime;
+    } else if (interval) {
+        a.mode = Averaging::Mode::interval;
+        a.startTime = d.getOrDefault<Scalar>("startTime", 0);
+        a.endTime = d.getOrDefault<Scalar>("endTime", 1e300);
+        a.line = d.line(d.found("startTime") ? "startTime" : "endTime");
+        if (!(a.endTime > a.startTime)) {
+            throw d.error("endTime", "must be greater than startTime");
+        }
+    } else {
+        a.mode = Averaging::Mode::lastFraction;
+        a.fraction = d.getOrDefault<Scalar>("lastFraction", 0.25);
+        if (!(a.fraction > 0 && a.fraction <= 1)) {
+            throw d.error("lastFraction", "must be in (0, 1], found " + std::to_string(a.fraction));
+        }
+    }
+    return a;
+}
+
+} // namespace
+
+SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
+    SampleSettings s;
+    dict.checkKeys(topLevelKeys());
+
+    // ---- the case, as jumpGenerate described it ----
+    s.caseType = props.getChoice("type", {"channel", "tank"});
+    s.dx = positive(props, "dx", 0);
+    s.rho0 = positive(props, "rho0", 1000);
+    s.g = props.get<Vector2>("g").norm();
+    if (!(s.g > 0)) {
+        throw props.error("g", "gravity must not be zero");
+    }
+    s.length = positive(props, "length", 0);
+    s.yMax = props.found("domain") ? props.subDict("domain").get<Vector2>("max").y() : 1.0;
+    if (props.found("particles")) {
+        const Dictionary& c = props.subDict("particles");
+        s.initialParticles = c.getOrDefault<Label>("fluid", 0) +
+                             c.getOrDefault<Label>("inlet", 0) +
+                             c.getOrDefault<Label>("outlet", 0);
+    }
+    const bool column = props.found("column");
+    const ReportType deflt = s.caseType == "channel" ? ReportType::jump
+                             : column                ? ReportType::damBreak
+                                                     : ReportType::tank;
+    const std::string type = dict.getChoiceOrDefault("report", {"jump", "tank", "damBreak"},
+                                                     reportName(deflt));
+    s.type = type == "jump" ? ReportType::jump
+             : type == "tank" ? ReportType::tank
+                              : ReportType::damBreak;
+    if (s.type == ReportType::jump && s.caseType != "channel") {
+        throw dict.error("report", "'jump' needs a channel case; " +
+                                       props.fileName() + " says type " + s.caseType);
+    }
+    if (s.type != ReportType::jump && s.caseType != "tank") {
+        throw dict.error("report", std::string("'") + type + "' needs a tank case; " +
+                                       props.fileName() + " says type " + s.caseType);
+    }
+
+    s.averaging = parseAveraging(dict, s.type);
+
+    // ---- surface profile ----
+    const Dictionary profile = dict.subDictOrEmpty("profile");
+    profile.checkKeys({"from", "to", "spacing", "smoothing", "level"});
+    s.profileFrom = profile.getOrDefault<Scalar>("from", 0);
+    s.profileTo = profile.getOrDefault<Scalar>("to", s.length);
+    if (!(s.profileTo > s.profileFrom)) {
+        throw profile.error("to", "must be greater than from");
+    }
+    s.profileSpacing = positive(profile, "spacing", s.dx);
+    s.surface.dx = s.dx;
+    s.surface.bedY = 0;
+    s.surface.yMax = s.yMax;
+    s.surface.level = profile.getOrDefault<Scalar>("level", 0.5);
+    if (!(s.surface.level > 0 && s.surface.level < 1)) {
+        throw profile.error("level", "the fluid-fraction level must be in (0, 1)");
+    }
+
+    // ---- depth probes ----
+    if (dict.found("sections")) {
+        s.sections = dict.get<std::vector<Scalar>>("sections");
+    } else {
+        for (int i = 1; i <= 9; ++i) {
+            s.sections.push_back(s.length * i / 10.0);
+        }
+    }
+    for (Scalar x : s.sections) {
+        if (x < 0 || x > s.length) {
+            throw dict.error("sections", "probe x = " + std::to_string(x) +
+                                             " lies outside the fluid domain [0, " +
+                                             std::to_string(s.length) + "]");
+        }
+    }
+
+    // ---- plots: `plots no;` or `plots { enabled yes; fields (2 8 16); profiles 3; }` ----
+    if (dict.found("plots") && !dict.isDict("plots")) {
+        s.plots.enabled = dict.get<bool>("plots");
+    } else {
+        const Dictionary plots = dict.subDictOrEmpty("plots");
+        plots.checkKeys({"enabled", "fields", "profiles"});
+        s.plots.enabled = plots.getOrDefault<bool>("enabled", true);
+        s.plots.fieldTimes = plots.getOrDefault<std::vector<Scalar>>("fields", {});
+        s.plots.profiles = plots.getOrDefault<int>("profiles", 3);
+        if (s.plots.profiles < 1) {
+            throw plots.error("profiles", "must be at least 1");
+        }
+    }
+
+    // ---- the report's own settings: only the block of the chosen report is allowed ----
+    for (const char* block : {"jump", "damBreak", "tank"}) {
+        if (dict.found(block) && std::string(block) != reportName(s.type)) {
+            throw dict.error(block, std::string("this block belongs to 'report ") + block +
+                                        ";', but the report is " + reportName(s.type));
+        }
+    }
+    for (const char* key : {"upstream", "downstream", "discharge"}) {
+        if (dict.found(key) && s.type != ReportType::jump) {
+            throw dict.error(key, "used by 'report jump;' only");
+        }
+    }
+    const Scalar smoothingDefault = std::max(4 * s.dx, s.type == ReportType::jump
+                                                           ? props.subDict("inflow")
+                                                                 .get<Scalar>("depth")
+                                                           : 4 * s.dx);
+    const Scalar smoothing = profile.getOrDefault<Scalar>("smoothing", smoothingDefault);
+    if (smoothing < 0) {
+        throw profile.error("smoothing", "must not be negative");
+    }
+
+    if (s.type == ReportType::jump) {
+        auto& j = s.jump;
+        const Dictionary& inflow = props.subDict("inflow");
+        j.h1 = inflow.get<Scalar>("depth");
+        j.U1 = inflow.get<Scalar>("velocity");
+        j.g = s.g;
+        j.h2 = props.found("BelangerDepth")
+                   ? props.get<Scalar>("BelangerDepth")
+                   : sampling::belanger(j.h1, sampling::froude(j.U1, j.h1, s.g));
+        j.length = s.length;
+        j.smoothing = smoothing;
+        s.continuityDepth = props.getOrDefault<Scalar>("continuityDepth", 0);
+        s.U2 = props.found("outflow") ? props.subDict("outflow").get<Scalar>("velocity") : 0;
+        j.upstream = range(dict, "upstream", {0.05 * s.length, 0.25 * s.length});
+        j.downstream = range(dict, "downstream", {0.75 * s.length, 0.95 * s.length});
+
+        const Dictionary discharge = dict.subDictOrEmpty("discharge");
+        discharge.checkKeys({"inflow", "outflow", "width"});
+        s.sectionWidth = positive(discharge, "width", 10 * s.dx);
+        s.inflowSection = discharge.getOrDefault<Scalar>("inflow", 10 * s.dx);
+        s.outflowSection = discharge.getOrDefault<Scalar>("outflow", s.length - 10 * s.dx);
+        for (const char* key : {"inflow", "outflow"}) {
+            const Scalar x = key == std::string("inflow") ? s.inflowSection : s.outflowSection;
+            if (x - 0.5 * s.sectionWidth < 0 || x + 0.5 * s.sectionWidth > s.length) {
+                throw discharge.error(discharge.found(key) ? key : "width",
+                                      std::string("the ") + key +
+                                          " band x +- width/2 must lie inside [0, L]");
+            }
+        }
+
+        const Dictionary jd = dict.subDictOrEmpty("jump");
+        jd.checkKeys({"type", "toeSearchFrom", "crestProminence", "rollerLevel"});
+        const Scalar fr1 = sampling::froude(j.U1, j.h1, s.g);
+        const std::string jt = jd.getChoiceOrDefault("type", {"auto", "undular", "full"}, "auto");
+        // Undular below Fr1 = 1.7 (the Chow/USBR classification, doc/physics notes 6.1).
+        j.undular = jt == "undular" || (jt == "auto" && fr1 < 1.7);
+        j.toeSearchFrom = jd.getOrDefault<Scalar>("toeSearchFrom", 0);
+        j.crestProminence = positive(jd, "crestProminence", 0.25 * std::abs(j.h2 - j.h1));
+        j.rollerLevel = positive(jd, "rollerLevel", 0.95);
+    } else if (s.type == ReportType::damBreak) {
+        auto& b = s.damBreak;
+        const Dictionary bd = dict.subDictOrEmpty("damBreak");
+        bd.checkKeys({"h0", "h1", "x0", "behindFrom", "behindTo"});
+        const Dictionary col = props.subDictOrEmpty("column");
+        const auto need = [&](const std::string& key, const Dictionary& from,
+                              const std::string& fromKey) {
+            if (bd.found(key)) {
+                return positive(bd, key, 0);
+            }
+            if (!from.found(fromKey)) {
+                throw bd.error(key, "not given, and " + props.fileName() + " has no " +
+                                        (from.scope().empty() ? "" : from.scope() + ".") +
+                                        fromKey);
+            }
+            return positive(from, fromKey, 0);
+        };
+        b.h0 = need("h0", col, "depth");
+        b.h1 = need("h1", props, "depth");
+        b.x0 = need("x0", col, "length");
+        if (!(b.h0 > b.h1)) {
+            throw bd.error(bd.found("h0") ? "h0" : "h1", "a dam break needs h0 > h1");
+        }
+        b.g = s.g;
+        b.behindFrom = positive(bd, "behindFrom", 0.25);
+        b.behindTo = bd.getOrDefault<Scalar>("behindTo", 0.05);
+        if (!(b.behindFrom > b.behindTo) || b.behindTo < 0) {
+            throw bd.error("behindTo", "needs behindFrom > behindTo >= 0");
+        }
+        b.smoothing = smoothing;
+    } else {
+        auto& t = s.tank;
+        const Dictionary td = dict.subDictOrEmpty("tank");
+        td.checkKeys({"depth", "margin"});
+        t.depth = td.found("depth") ? positive(td, "depth", 0) : positive(props, "depth", 0);
+        t.length = s.length;
+        t.rho0 = s.rho0;
+        t.g = s.g;
+        t.dx = s.dx;
+        t.margin = td.getOrDefault<Scalar>("margin", 0);
+        t.spacing = s.profileSpacing;
+        t.surface = s.surface;
+    }
+    return s;
+}
+
+SampleSettings readSettings(const fs::path& caseDir) {
+    const fs::path propsFile = caseDir / "constant" / "particleProperties";
+    if (!fs::exists(propsFile)) {
+        throw InputError(propsFile.string(), 0, "",
+                         "not found: run jumpGenerate first (it writes this file)");
+    }
+    const Dictionary props = Dictionary::read(propsFile);
+    const fs::path dictFile = caseDir / "system" / "jumpSampleDict";
+    const Dictionary dict =
+        fs::exists(dictFile) ? Dictionary::read(dictFile) : Dictionary(dictFile.string());
+    return parseSettings(dict, props);
+}
+
+} // namespace wcsph::jumpSample

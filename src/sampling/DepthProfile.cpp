@@ -1,0 +1,179 @@
+#include "sampling/DepthProfile.hpp"
+
+#include "core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wcsph::sampling {
+
+std::vector<Scalar> probePositions(Scalar from, Scalar to, Scalar spacing) {
+    if (!(spacing > 0) || !(to >= from)) {
+        throw Error("probePositions: needs spacing > 0 and to >= from");
+    }
+    // Count by rounding, so that 0..1.4 by 0.002 gives 701 points despite round-off.
+    const auto n = static_cast<std::size_t>(std::floor((to - from) / spacing + 1e-9)) + 1;
+    std::vector<Scalar> xs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        xs[i] = from + static_cast<Scalar>(i) * spacing;
+    }
+    return xs;
+}
+
+DepthProfile smoothed(const DepthProfile& profile, Scalar width) {
+    if (!(width > 0) || profile.size() < 2) {
+        return profile;
+    }
+    DepthProfile out;
+    out.x = profile.x;
+    out.h.resize(profile.size());
+    const Scalar half = 0.5 * width * (1 + 1e-12);
+    // Two-pointer window over the sorted x with a running sum: O(n).
+    std::size_t lo = 0, hi = 0;
+    Scalar sum = 0;
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+        const Scalar xi = profile.x[i];
+        while (hi < profile.size() && profile.x[hi] <= xi + half) {
+            sum += profile.h[hi++];
+        }
+        while (profile.x[lo] < xi - half) {
+            sum -= profile.h[lo++];
+        }
+        out.h[i] = sum / static_cast<Scalar>(hi - lo);
+    }
+    return out;
+}
+
+Scalar meanDepth(const DepthProfile& profile, Scalar from, Scalar to) {
+    Scalar sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+        if (profile.x[i] >= from && profile.x[i] <= to) {
+            sum += profile.h[i];
+            ++n;
+        }
+    }
+    return n > 0 ? sum / static_cast<Scalar>(n) : std::numeric_limits<Scalar>::quiet_NaN();
+}
+
+namespace {
+/// x where the segment (x0, h0)-(x1, h1) crosses 'level'.
+Scalar crossing(Scalar x0, Scalar h0, Scalar x1, Scalar h1, Scalar level) {
+    if (h1 == h0) {
+        return x0;
+    }
+    return x0 + (level - h0) / (h1 - h0) * (x1 - x0);
+}
+} // namespace
+
+std::optional<Scalar> firstRise(const DepthProfile& profile, Scalar level, Scalar from) {
+    std::size_t i = 0;
+    while (i < profile.size() && profile.x[i] < from) {
+        ++i;
+    }
+    if (i == profile.size()) {
+        return std::nullopt;
+    }
+    if (profile.h[i] >= level) {
+        return profile.x[i];
+    }
+    for (++i; i < profile.size(); ++i) {
+        if (profile.h[i] >= level) {
+            return crossing(profile.x[i - 1], profile.h[i - 1], profile.x[i], profile.h[i],
+                            level);
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<Scalar> lastAbove(const DepthProfile& profile, Scalar level) {
+    for (std::size_t k = profile.size(); k-- > 0;) {
+        if (profile.h[k] >= level) {
+            if (k + 1 == profile.size()) {
+                return profile.x[k];
+            }
+            return crossing(profile.x[k], profile.h[k], profile.x[k + 1], profile.h[k + 1],
+                            level);
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<Crest> findCrests(const DepthProfile& profile, Scalar from, Scalar to,
+                              Scalar prominence) {
+    std::vector<Crest> crests;
+    // Start by seeking a trough, so that a range that begins on a falling limb does not
+    // count its first point as a crest: a crest needs a rise and a fall of 'prominence'.
+    bool seekingCrest = false;
+    bool started = false;
+    Crest best;        // running maximum while seeking a crest
+    Scalar trough = 0; // running minimum while seeking the rise after a crest
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+        const Scalar x = profile.x[i], h = profile.h[i];
+        if (x < from || x > to) {
+            continue;
+        }
+        if (!started) {
+            trough = h;
+            started = true;
+            continue;
+        }
+        if (seekingCrest) {
+            if (h > best.h) {
+                best = {x, h};
+            } else if (best.h - h >= prominence) {
+                crests.push_back(best);
+                seekingCrest = false;
+                trough = h;
+            }
+        } else {
+            if (h < trough) {
+                trough = h;
+            } else if (h - trough >= prominence) {
+                seekingCrest = true;
+                best = {x, h};
+            }
+        }
+    }
+    return crests;
+}
+
+Scalar depthAt(const DepthProfile& profile, Scalar x) {
+    if (profile.size() == 0) {
+        return std::numeric_limits<Scalar>::quiet_NaN();
+    }
+    if (x <= profile.x.front()) {
+        return profile.h.front();
+    }
+    if (x >= profile.x.back()) {
+        return profile.h.back();
+    }
+    const auto it = std::upper_bound(profile.x.begin(), profile.x.end(), x);
+    const std::size_t i = static_cast<std::size_t>(it - profile.x.begin());
+    const Scalar t = (x - profile.x[i - 1]) / (profile.x[i] - profile.x[i - 1]);
+    return profile.h[i - 1] + t * (profile.h[i] - profile.h[i - 1]);
+}
+
+DepthProfile meanProfile(const std::vector<DepthProfile>& profiles) {
+    DepthProfile mean;
+    if (profiles.empty()) {
+        return mean;
+    }
+    mean.x = profiles.front().x;
+    mean.h.assign(mean.x.size(), 0);
+    for (const DepthProfile& p : profiles) {
+        if (p.size() != mean.size()) {
+            throw Error("meanProfile: profiles on different probe points");
+        }
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            mean.h[i] += p.h[i];
+        }
+    }
+    for (Scalar& h : mean.h) {
+        h /= static_cast<Scalar>(profiles.size());
+    }
+    return mean;
+}
+
+} // namespace wcsph::sampling

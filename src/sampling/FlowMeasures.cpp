@@ -1,0 +1,77 @@
+#include "sampling/FlowMeasures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wcsph::sampling {
+
+Scalar sectionDischarge(const ParticleSet& ps, Scalar x, Scalar width) {
+    const Scalar lo = x - 0.5 * width, hi = x + 0.5 * width;
+    Scalar flux = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        const Scalar xj = ps.position[j].x();
+        if (ps.kind[j] != ParticleKind::wall && xj >= lo && xj < hi) {
+            flux += ps.velocity[j].x() * ps.mass[j] / ps.rho[j];
+        }
+    }
+    return flux / width;
+}
+
+Scalar bandVolume(const ParticleSet& ps, Scalar from, Scalar to) {
+    Scalar v = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        const Scalar xj = ps.position[j].x();
+        if (ps.kind[j] != ParticleKind::wall && xj >= from && xj < to) {
+            v += ps.mass[j] / ps.rho[j];
+        }
+    }
+    return v;
+}
+
+Scalar rmsVelocity(const ParticleSet& ps) {
+    Scalar sum = 0;
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        if (ps.kind[j] == ParticleKind::fluid) {
+            sum += ps.velocity[j].squaredNorm();
+            ++n;
+        }
+    }
+    return n > 0 ? std::sqrt(sum / static_cast<Scalar>(n)) : 0;
+}
+
+Scalar bedPressure(const ParticleSet& ps, Scalar rho0, Scalar g, Scalar rowWidth, Scalar bedY,
+                   Scalar xFrom, Scalar xTo) {
+    const auto inside = [&](std::size_t j) {
+        const Scalar x = ps.position[j].x();
+        return ps.kind[j] == ParticleKind::fluid && x >= xFrom && x <= xTo;
+    };
+    Scalar yLowest = std::numeric_limits<Scalar>::infinity();
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        if (inside(j)) {
+            yLowest = std::min(yLowest, ps.position[j].y());
+        }
+    }
+    Scalar sum = 0;
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        if (inside(j) && ps.position[j].y() < yLowest + 0.5 * rowWidth) {
+            sum += ps.p[j] + rho0 * g * (ps.position[j].y() - bedY);
+            ++n;
+        }
+    }
+    return n > 0 ? sum / static_cast<Scalar>(n) : std::numeric_limits<Scalar>::quiet_NaN();
+}
+
+std::size_t countBelowBed(const ParticleSet& ps, Scalar bedY) {
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        if (ps.kind[j] == ParticleKind::fluid && ps.position[j].y() < bedY) {
+            ++n;
+        }
+    }
+    return n;
+}
+
+} // namespace wcsph::sampling

@@ -1,0 +1,37 @@
+#pragma once
+/// \file TankAnalysis.hpp
+/// \brief Still-water checks of a closed tank (hydrostaticTank): particles at rest, bed
+/// pressure rho0 g H, a flat surface at H.
+
+#include "core/Types.hpp"
+#include "particles/ParticleSet.hpp"
+#include "sampling/FreeSurface.hpp"
+
+namespace wcsph::sampling {
+
+struct TankParams {
+    Scalar depth = 0.1;   ///< still-water depth H [m]
+    Scalar length = 0.2;  ///< inner length L [m]
+    Scalar rho0 = 1000;   ///< [kg/m3]
+    Scalar g = 9.81;      ///< [m/s2]
+    Scalar dx = 0.0025;   ///< particle spacing [m]
+    /// Surface probes keep this far from the side walls [m]; <= 0: one kernel support of
+    /// the measuring kernel (3 h), where the kernel sees no wall (walls are not counted).
+    Scalar margin = 0;
+    Scalar spacing = 0;   ///< surface probe spacing [m]; <= 0: dx
+    SurfaceParams surface; ///< measuring kernel (its dx is overwritten by dx above)
+};
+
+struct TankMeasures {
+    Scalar rmsVelocity = 0;      ///< RMS |U| of the fluid particles [m/s]
+    Scalar bedPressure = 0;      ///< lowest-row p + rho0 g y, see bedPressure() [Pa]
+    Scalar maxSurfaceError = 0;  ///< max |h(x) - H| over the probes [m]
+    Scalar meanDepth = 0;        ///< mean h(x) over the probes [m]
+};
+
+/// The surface probes actually used (margin applied).
+std::vector<Scalar> tankProbes(const TankParams& params);
+
+TankMeasures measureTank(const ParticleSet& ps, const TankParams& params);
+
+} // namespace wcsph::sampling

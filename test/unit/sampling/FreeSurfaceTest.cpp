@@ -1,0 +1,81 @@
+/// FreeSurface: the 0.5 level of the kernel fluid fraction on synthetic particle sets with a
+/// known surface: a hydrostatic column, a sloping surface, a dry region, a droplet.
+
+#include "SyntheticParticles.hpp"
+
+#include "sampling/FreeSurface.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace wcsph;
+using namespace wcsph::sampling;
+
+namespace {
+SurfaceParams params(Scalar dx) {
+    SurfaceParams p;
+    p.dx = dx;
+    p.yMax = 1;
+    return p;
+}
+} // namespace
+
+TEST(FreeSurface, hydrostaticColumnReadsItsDepth) {
+    const Scalar dx = 0.001, H = 0.02;
+    const ParticleSet ps = test::latticeColumn(0, 0.1, dx, H);
+    // Away from the column ends (one kernel support, 4 dx) the lattice is a half-plane.
+    const std::vector<Scalar> xs = {0.01, 0.0333, 0.05, 0.0705, 0.09};
+    const std::vector<Scalar> h = surfaceDepths(ps, xs, params(dx));
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        EXPECT_NEAR(h[i], H, 0.02 * dx) << "x = " << xs[i];
+    }
+}
+
+TEST(FreeSurface, wallsAreNotCountedAndBulkFractionIsOne) {
+    const Scalar dx = 0.002;
+    const ParticleSet withWalls = test::latticeColumn(0, 0.2, dx, 0.05, 0, 4);
+    const ParticleSet noWalls = test::latticeColumn(0, 0.2, dx, 0.05, 0, 0);
+    const std::vector<Scalar> xs = {0.1};
+    EXPECT_DOUBLE_EQ(surfaceDepths(withWalls, xs, params(dx))[0],
+                     surfaceDepths(noWalls, xs, params(dx))[0]);
+    EXPECT_NEAR(fluidFraction(withWalls, {0.1, 0.025}, params(dx)), 1.0, 1e-3);
+    EXPECT_NEAR(fluidFraction(withWalls, {0.1, 0.2}, params(dx)), 0.0, 1e-12);
+}
+
+TEST(FreeSurface, slopingSurfaceFollowsTheSlope) {
+    const Scalar dx = 0.001;
+    // Depth from 10 mm to 20 mm over 0.2 m: each column is a whole number of rows, so the
+    // lattice surface is a staircase within half a spacing of the line.
+    const auto depth = [](Scalar x) { return 0.01 + 0.05 * x; };
+    const ParticleSet ps = test::latticeColumn(0, 0.2, dx, depth, [](Scalar) { return 0.0; });
+    std::vector<Scalar> xs;
+    for (Scalar x = 0.02; x < 0.18; x += 0.0071) {
+        xs.push_back(x);
+    }
+    const std::vector<Scalar> h = surfaceDepths(ps, xs, params(dx));
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        EXPECT_NEAR(h[i], depth(xs[i]), 0.5 * dx) << "x = " << xs[i];
+    }
+    // And it rises: the mean slope from a least-squares view, crudely the end difference.
+    EXPECT_NEAR((h.back() - h.front()) / (xs.back() - xs.front()), 0.05, 0.01);
+}
+
+TEST(FreeSurface, dryRegionReadsZero) {
+    const Scalar dx = 0.001, H = 0.01;
+    const ParticleSet ps = test::latticeColumn(0, 0.03, dx, H);
+    const std::vector<Scalar> h = surfaceDepths(ps, {0.015, 0.05, 0.5}, params(dx));
+    EXPECT_NEAR(h[0], H, 0.02 * dx);
+    EXPECT_EQ(h[1], 0.0); // more than a support beyond the last column
+    EXPECT_EQ(h[2], 0.0); // no particle near at all
+}
+
+TEST(FreeSurface, dropletsAreIgnored) {
+    const Scalar dx = 0.001, H = 0.015;
+    ParticleSet ps = test::latticeColumn(0, 0.1, dx, H);
+    const Scalar m = 1000 * dx * dx;
+    // A droplet 6 dx above the surface, and one over a dry bed at x = 0.2.
+    ps.add({0.05, H + 6 * dx}, {0, 0}, 1000, 0, m, ParticleKind::fluid, 100000);
+    ps.add({0.2, 3 * dx}, {0, 0}, 1000, 0, m, ParticleKind::fluid, 100001);
+    const std::vector<Scalar> h = surfaceDepths(ps, {0.05, 0.2}, params(dx));
+    EXPECT_NEAR(h[0], H, 0.02 * dx);
+    EXPECT_EQ(h[1], 0.0);
+}

@@ -1,0 +1,346 @@
+/// jumpSample's case handling on synthetic cases written to a temporary folder: settings
+/// and their errors, the averaging window, the outputs, and the report's targets (a jump that
+/// passes, a drowned one, lost particles, a tank at rest and a moving one, a dam break).
+
+#include "JumpSampleCase.hpp"
+#include "Plots.hpp"
+#include "SampleSettings.hpp"
+#include "SyntheticParticles.hpp"
+
+#include "core/Error.hpp"
+#include "io/fields/ParticleFields.hpp"
+#include "sampling/Hydraulics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+using namespace wcsph;
+using namespace wcsph::jumpSample;
+namespace fs = std::filesystem;
+using io::Dictionary;
+
+namespace {
+
+constexpr Scalar g = 9.81;
+
+const char* channelProps = R"(
+type channel; dx 0.002; rho0 1000; c0 20; g (0 -9.81); nWallLayers 4;
+length 1.4; jumpPosition 0.7;
+domain { min (-0.016 -0.01); max (1.416 0.07); }
+inflow { xStart -0.008; xEnd 0; depth 0.01; velocity 0.589; layers 4; }
+outflow { xStart 1.4; xEnd 1.408; depth 0.022061; velocity 0.267; layers 4; }
+upstream { depth 0.01; velocity 0.589; }
+downstream { depth 0.022061; velocity 0.267; }
+Fr1 1.88053; BelangerDepth 0.0220605; continuityDepth 0.0220599;
+)";
+
+const char* tankProps = R"(
+type tank; dx 0.005; rho0 1000; c0 10; g (0 -9.81); nWallLayers 4;
+length 0.2; depth 0.1; wallHeight 0.15;
+domain { min (-0.025 -0.025); max (0.225 0.16); }
+)";
+
+const char* damProps = R"(
+type tank; dx 0.002; rho0 1000; c0 10; g (0 -9.81); nWallLayers 4;
+length 2.5; depth 0.01; wallHeight 0.03;
+column { length 0.5; depth 0.02; }
+domain { min (-0.01 -0.01); max (2.51 0.06); }
+)";
+
+SampleSettings parse(const std::string& dict, const std::string& props) {
+    return parseSettings(Dictionary::parse(dict, "system/jumpSampleDict"),
+                         Dictionary::parse(props, "constant/particleProperties"));
+}
+
+std::string errorOf(const std::string& dict, const std::string& props) {
+    try {
+        parse(dict, props);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+/// A temporary case folder, removed at the end of the test.
+class TempCase {
+public:
+    explicit TempCase(const std::string& name)
+        : dir_(fs::temp_directory_path() /
+               ("jumpSampleTest-" + name + "-" + std::to_string(getpid()))) {
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "system");
+        fs::create_directories(dir_ / "constant");
+    }
+    ~TempCase() { fs::remove_all(dir_); }
+    const fs::path& dir() const { return dir_; }
+
+    void write(const std::string& file, const std::string& text) const {
+        fs::create_directories((dir_ / file).parent_path());
+        std::ofstream(dir_ / file) << text;
+    }
+    void writeTime(const std::string& name, const ParticleSet& ps) const {
+        io::FieldWriteOptions opt;
+        opt.precision = 12;
+        opt.location = name + "/particles";
+        io::writeParticles(dir_ / name / "particles", ps, opt);
+        times_.emplace_back(std::stod(name), name);
+    }
+    RunOptions options() const {
+        RunOptions o;
+        o.caseDir = dir_;
+        o.times = times_;
+        o.plots = false;
+        return o;
+    }
+
+private:
+    fs::path dir_;
+    mutable std::vector<std::pair<Scalar, std::string>> times_;
+};
+
+/// A lattice jump: h1 = 10 mm at U1 for x < xToe, 22 mm (11 rows of 2 mm) at q / 0.022 after.
+ParticleSet latticeJump(Scalar xToe) {
+    const Scalar q = 0.01 * 0.589;
+    return test::latticeColumn(
+        0, 1.4, 0.002, [xToe](Scalar x) { return x < xToe ? 0.01 : 0.022; },
+        [xToe, q](Scalar x) { return x < xToe ? 0.589 : q / 0.022; });
+}
+
+RunResult runQuiet(const SampleSettings& s, const RunOptions& o) {
+    std::ostringstream log;
+    return run(s, o, log);
+}
+
+bool hasLine(const sampling::Report& r, const std::string& start) {
+    for (const std::string& l : r.targetLines()) {
+        if (l.rfind(start, 0) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+// ---- settings ----
+
+TEST(JumpSampleSettings, defaultsFromParticleProperties) {
+    const SampleSettings s = parse("", channelProps);
+    EXPECT_EQ(s.type, ReportType::jump);
+    EXPECT_DOUBLE_EQ(s.jump.h1, 0.01);
+    EXPECT_DOUBLE_EQ(s.jump.U1, 0.589);
+    EXPECT_DOUBLE_EQ(s.jump.h2, 0.0220605);
+    EXPECT_FALSE(s.jump.undular); // Fr1 = 1.88
+    EXPECT_NEAR(s.jump.upstream.from, 0.07, 1e-12);
+    EXPECT_NEAR(s.jump.downstream.to, 1.33, 1e-12);
+    EXPECT_NEAR(s.g, 9.81, 1e-12);
+    EXPECT_NEAR(s.yMax, 0.07, 1e-12);
+    EXPECT_EQ(s.sections.size(), 9u);
+    EXPECT_EQ(s.averaging.mode, Averaging::Mode::lastFraction);
+    EXPECT_DOUBLE_EQ(s.averaging.fraction, 0.25);
+    EXPECT_EQ(parse("", tankProps).type, ReportType::tank);
+    EXPECT_EQ(parse("", tankProps).averaging.mode, Averaging::Mode::lastTime);
+    const SampleSettings d = parse("", damProps);
+    EXPECT_EQ(d.type, ReportType::damBreak);
+    EXPECT_DOUBLE_EQ(d.damBreak.h0, 0.02);
+    EXPECT_DOUBLE_EQ(d.damBreak.h1, 0.01);
+    EXPECT_DOUBLE_EQ(d.damBreak.x0, 0.5);
+}
+
+TEST(JumpSampleSettings, dictionaryKeys) {
+    const SampleSettings s = parse(R"(
+report jump;
+sections (0.2 0.4 0.7);
+averaging { startTime 12; endTime 16; }
+upstream { from 0.05; to 0.3; }
+downstream { from 1.1; to 1.35; }
+profile { spacing 0.004; smoothing 0.02; }
+discharge { inflow 0.03; outflow 1.3; width 0.01; }
+jump { type undular; crestProminence 0.001; }
+plots { fields (2 8 16); profiles 2; }
+)",
+                                   channelProps);
+    EXPECT_EQ(s.sections.size(), 3u);
+    EXPECT_EQ(s.averaging.mode, Averaging::Mode::interval);
+    EXPECT_DOUBLE_EQ(s.averaging.startTime, 12);
+    EXPECT_DOUBLE_EQ(s.jump.upstream.to, 0.3);
+    EXPECT_DOUBLE_EQ(s.profileSpacing, 0.004);
+    EXPECT_DOUBLE_EQ(s.jump.smoothing, 0.02);
+    EXPECT_DOUBLE_EQ(s.inflowSection, 0.03);
+    EXPECT_TRUE(s.jump.undular);
+    EXPECT_DOUBLE_EQ(s.jump.crestProminence, 0.001);
+    EXPECT_EQ(s.plots.fieldTimes.size(), 3u);
+    EXPECT_EQ(s.plots.profiles, 2);
+    EXPECT_FALSE(parse("plots no;", channelProps).plots.enabled);
+}
+
+TEST(JumpSampleSettings, errorsNameFileLineAndKeyword) {
+    EXPECT_NE(errorOf("\nsection (0.2);", channelProps)
+                  .find("system/jumpSampleDict:2: section: unknown keyword (did you mean "
+                        "'sections'?)"),
+              std::string::npos)
+        << errorOf("\nsection (0.2);", channelProps);
+    EXPECT_NE(errorOf("upstream { from 0.3; to 0.1; }", channelProps).find("to > from"),
+              std::string::npos);
+    EXPECT_NE(errorOf("averaging { lastFraction 0.25; startTime 2; }", channelProps)
+                  .find("give one of"),
+              std::string::npos);
+    EXPECT_NE(errorOf("averaging { lastFraction 1.5; }", channelProps).find("lastFraction"),
+              std::string::npos);
+    EXPECT_NE(errorOf("report foo;", channelProps).find("report"), std::string::npos);
+    EXPECT_NE(errorOf("report tank;", channelProps).find("needs a tank case"),
+              std::string::npos);
+    EXPECT_NE(errorOf("damBreak { h0 0.02; }", channelProps).find("belongs to"),
+              std::string::npos);
+    EXPECT_NE(errorOf("sections (0.2 1.5);", channelProps).find("outside the fluid domain"),
+              std::string::npos);
+    EXPECT_NE(errorOf("jump { tpye full; }", channelProps).find("did you mean 'type'"),
+              std::string::npos);
+    EXPECT_NE(errorOf("damBreak { h0 0.005; }", damProps).find("h0 > h1"), std::string::npos);
+}
+
+TEST(JumpSampleSettings, averagingWindow) {
+    std::vector<Scalar> t;
+    for (int k = 0; k <= 160; ++k) {
+        t.push_back(0.1 * k);
+    }
+    Averaging a;
+    a.fraction = 0.25;
+    const auto w = windowIndices(a, t);
+    EXPECT_EQ(w.size(), 41u);
+    EXPECT_NEAR(t[w.front()], 12, 1e-9);
+    a.mode = Averaging::Mode::interval;
+    a.startTime = 2;
+    a.endTime = 3;
+    EXPECT_EQ(windowIndices(a, t).size(), 11u);
+    a.mode = Averaging::Mode::lastTime;
+    EXPECT_EQ(windowIndices(a, t), std::vector<std::size_t>{160});
+    a.mode = Averaging::Mode::interval;
+    a.startTime = 20;
+    a.endTime = 30;
+    EXPECT_THROW(windowIndices(a, t), InputError);
+}
+
+// ---- whole runs on synthetic cases ----
+
+TEST(JumpSampleRun, latticeJumpPassesAndWritesItsFiles) {
+    TempCase c("jump");
+    c.write("constant/particleProperties", channelProps);
+    const ParticleSet ps = latticeJump(0.7);
+    c.writeTime("1", ps);
+    c.writeTime("2", ps);
+    const SampleSettings s = parse("sections (0.2 0.7 1.2);", channelProps);
+    const RunResult r = runQuiet(s, c.options());
+    EXPECT_TRUE(r.report.allPassed()) << r.report.text();
+    EXPECT_EQ(r.report.checks(), 6u);
+    const fs::path out = c.dir() / "postProcessing" / "jumpSample";
+    for (const char* f : {"report.dat", "depthProbes.dat", "toe.dat", "1/surface.dat",
+                          "2/surface.dat"}) {
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    }
+    std::ifstream probes(out / "depthProbes.dat");
+    std::string line;
+    std::getline(probes, line);
+    EXPECT_EQ(line, "# Probe 0 (0.2)");
+    std::getline(probes, line);
+    std::getline(probes, line);
+    std::getline(probes, line);
+    EXPECT_EQ(line, "# Time h0 h1 h2");
+    double t = 0, h0 = 0, h1 = 0, h2 = 0;
+    probes >> t >> h0 >> h1 >> h2;
+    EXPECT_EQ(t, 1);
+    EXPECT_NEAR(h0, 0.01, 1e-4);
+    EXPECT_NEAR(h2, 0.022, 1e-4);
+    const std::string text = r.report.text();
+    EXPECT_NE(text.find("resolution h1/dx"), std::string::npos);
+    EXPECT_NE(text.find("PASS  downstream depth within 3% of Belanger h2"), std::string::npos);
+}
+
+TEST(JumpSampleRun, drownedJumpAndLostParticlesFail) {
+    TempCase c("drowned");
+    c.write("constant/particleProperties", channelProps);
+    c.writeTime("1", latticeJump(0.1));
+    c.writeTime("2", latticeJump(0.1));
+    c.write("2/uniform/buffers", "created 10; removed 4; backflow 3; massIn 0; massOut 0;\n");
+    const RunResult r = runQuiet(parse("", channelProps), c.options());
+    EXPECT_FALSE(r.report.allPassed());
+    EXPECT_TRUE(hasLine(r.report, "FAIL  toe inside the middle half")) << r.report.text();
+    EXPECT_TRUE(hasLine(r.report, "FAIL  upstream depth within 3% of h1")) << r.report.text();
+    EXPECT_TRUE(hasLine(r.report, "FAIL  no particle lost")) << r.report.text();
+    EXPECT_TRUE(hasLine(r.report, "PASS  downstream depth")) << r.report.text();
+}
+
+TEST(JumpSampleRun, tankAtRestPassesMovingTankFails) {
+    TempCase c("tank");
+    c.write("constant/particleProperties", tankProps);
+    const ParticleSet still = test::latticeColumn(0, 0.2, 0.005, 0.1, 0.0);
+    c.writeTime("0", still);
+    ParticleSet moving = still;
+    for (auto& u : moving.velocity) {
+        u = {0.02 * std::sqrt(g * 0.1), 0};
+    }
+    c.writeTime("1", still);
+    const SampleSettings s = parse("report tank;", tankProps);
+    const RunResult r = runQuiet(s, c.options());
+    EXPECT_TRUE(r.report.allPassed()) << r.report.text();
+    EXPECT_EQ(r.report.checks(), 3u);
+    EXPECT_TRUE(fs::exists(c.dir() / "postProcessing/jumpSample/tank.dat"));
+    EXPECT_NE(r.report.text().find("extrapolated"), std::string::npos);
+
+    c.writeTime("2", moving);
+    const RunResult m = runQuiet(s, c.options());
+    EXPECT_TRUE(hasLine(m.report, "FAIL  RMS velocity below 1%")) << m.report.text();
+    EXPECT_TRUE(hasLine(m.report, "PASS  free surface within dx of H")) << m.report.text();
+}
+
+TEST(JumpSampleRun, damBreakAgainstStoker) {
+    TempCase c("dam");
+    c.write("constant/particleProperties", damProps);
+    const auto st = sampling::stoker(0.02, 0.01, g);
+    for (int k = 0; k <= 4; ++k) {
+        const Scalar t = 1 + 0.25 * k;
+        const Scalar front = 0.5 + st.S * t;
+        // Whole rows of 2 mm: hm = 14.54 mm would read 14 mm, so the column is cut at 14.5
+        // mm... instead use a depth the lattice can hold exactly: 7 rows = 14 mm, and
+        // check the report against that height with its 3% band.
+        const ParticleSet ps = test::latticeColumn(
+            0, 2.5, 0.002, [front](Scalar x) { return x < front ? 0.0145 : 0.01; },
+            [](Scalar) { return 0.0; });
+        std::ostringstream name;
+        name << t;
+        c.writeTime(name.str(), ps);
+    }
+    const SampleSettings s = parse("averaging { lastFraction 1; }", damProps);
+    const RunResult r = runQuiet(s, c.options());
+    // Lattice rows of 2 mm make the bore 14 mm (7 rows, -3.7% from hm): the height target
+    // fails, as it should; the speed of the imposed front is Stoker's S.
+    EXPECT_TRUE(hasLine(r.report, "PASS  bore speed within 3% of Stoker S")) << r.report.text();
+    EXPECT_TRUE(hasLine(r.report, "FAIL  bore height within 3% of Stoker hm"))
+        << r.report.text();
+    EXPECT_TRUE(fs::exists(c.dir() / "postProcessing/jumpSample/front.dat"));
+}
+
+TEST(JumpSampleRun, plotsWithGnuplot) {
+    if (!haveGnuplot()) {
+        GTEST_SKIP() << "gnuplot not installed";
+    }
+    TempCase c("plots");
+    c.write("constant/particleProperties", tankProps);
+    c.writeTime("0", test::latticeColumn(0, 0.2, 0.005, 0.1, 0.0));
+    RunOptions o = c.options();
+    o.plots = true;
+    const RunResult r = runQuiet(parse("report tank;", tankProps), o);
+    const fs::path out = c.dir() / "postProcessing/jumpSample";
+    EXPECT_EQ(r.pngs.size(), 3u);
+    for (const char* f : {"surfaceProfile.png", "U_0.png", "rho_0.png", "plots.gp"}) {
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    }
+    EXPECT_FALSE(fs::exists(out / "surfaceProfile.png.tmp"));
+}
