@@ -66,17 +66,23 @@ private:
     std::vector<std::size_t> items_;
 };
 
+/// A particle seen from the probe line, possibly through a side wall: its x image.
+struct LocalParticle {
+    std::size_t j;
+    Scalar x;
+};
+
 /// phi at (x, y) from the particles 'local', with their mirror images below the bed so that
 /// a wet bed reads phi = 1 (a flat bed: walls themselves are not counted).
-Scalar phiAt(const ParticleSet& ps, const std::vector<std::size_t>& local,
+Scalar phiAt(const ParticleSet& ps, const std::vector<LocalParticle>& local,
              const kernels::RenormalisedGaussian& K, Scalar x, Scalar y, Scalar bedY) {
     Scalar f = 0;
-    for (std::size_t j : local) {
-        const Vector2& r = ps.position[j];
-        const Scalar dX2 = (x - r.x()) * (x - r.x());
+    for (const LocalParticle& l : local) {
+        const Vector2& r = ps.position[l.j];
+        const Scalar dX2 = (x - l.x) * (x - l.x);
         const Scalar dY = y - r.y();
         const Scalar dYm = y - (2 * bedY - r.y());
-        f += (K.W(dX2 + dY * dY) + K.W(dX2 + dYm * dYm)) * ps.mass[j] / ps.rho[j];
+        f += (K.W(dX2 + dY * dY) + K.W(dX2 + dYm * dYm)) * ps.mass[l.j] / ps.rho[l.j];
     }
     return f;
 }
@@ -100,18 +106,30 @@ std::vector<Scalar> surfaceDepths(const ParticleSet& ps, const std::vector<Scala
     const ColumnBins bins(ps, K.support());
     const Scalar dy = 0.25 * params.dx;
     std::vector<Scalar> depth(xs.size(), 0);
-    std::vector<std::size_t> local;
-    std::vector<Scalar> phi;
+    std::vector<LocalParticle> local;
     for (std::size_t p = 0; p < xs.size(); ++p) {
         const Scalar x = xs[p];
         local.clear();
         Scalar top = params.bedY;
         bins.near(x, [&](std::size_t j) {
             if (std::abs(ps.position[j].x() - x) < K.support()) {
-                local.push_back(j);
+                local.push_back({j, ps.position[j].x()});
                 top = std::max(top, ps.position[j].y() + K.support());
             }
         });
+        // Images through the side walls: particles within a support of the probe's mirror.
+        for (const Scalar wall : {params.wallLeft, params.wallRight}) {
+            if (!std::isfinite(wall) || std::abs(x - wall) >= K.support()) {
+                continue;
+            }
+            const Scalar xm = 2 * wall - x;
+            bins.near(xm, [&](std::size_t j) {
+                const Scalar xi = 2 * wall - ps.position[j].x();
+                if (std::abs(xi - x) < K.support()) {
+                    local.push_back({j, xi});
+                }
+            });
+        }
         if (local.empty()) {
             continue;
         }

@@ -9,10 +9,15 @@
 /// particles the 0.5 level of phi is the geometric surface (half a spacing above the top
 /// row), so a still column of depth H reads H. Isolated droplets (phi = W0 V, about 0.18 at
 /// h = 4/3 dx) are ignored, and spray above the continuous column does not count.
+/// Walls are excluded, so a vertical side wall would halve phi next to it; a closed tank
+/// gives its side-wall positions (wallLeft, wallRight), and the fluid is mirrored across
+/// them as it is below the bed (corners through both), so that the surface reads right up to
+/// the wall.
 
 #include "core/Types.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace wcsph::sampling {
@@ -23,6 +28,9 @@ struct SurfaceParams {
     Scalar bedY = 0;       ///< bed level [m]
     Scalar yMax = 1;       ///< top of the scan [m]
     Scalar level = 0.5;    ///< phi level of the surface
+    /// Vertical walls that mirror the fluid (NaN: none), e.g. 0 and L for a tank.
+    Scalar wallLeft = std::numeric_limits<Scalar>::quiet_NaN();
+    Scalar wallRight = std::numeric_limits<Scalar>::quiet_NaN();
 };
 
 /// Depth above the bed at each probe x (0 where phi < level at the bed: dry).

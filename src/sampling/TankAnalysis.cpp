@@ -10,8 +10,7 @@
 namespace wcsph::sampling {
 
 std::vector<Scalar> tankProbes(const TankParams& params) {
-    const Scalar margin =
-        params.margin > 0 ? params.margin : 3 * params.surface.hByDx * params.dx;
+    const Scalar margin = std::max<Scalar>(params.margin, 0);
     const Scalar spacing = params.spacing > 0 ? params.spacing : params.dx;
     if (params.length - 2 * margin < 0) {
         return {0.5 * params.length};
@@ -27,6 +26,8 @@ TankMeasures measureTank(const ParticleSet& ps, const TankParams& params) {
                                 std::numeric_limits<Scalar>::infinity());
     SurfaceParams sp = params.surface;
     sp.dx = params.dx;
+    sp.wallLeft = 0;
+    sp.wallRight = params.length;
     const std::vector<Scalar> xs = tankProbes(params);
     const std::vector<Scalar> h = surfaceDepths(ps, xs, sp);
     Scalar sum = 0;

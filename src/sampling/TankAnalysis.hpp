@@ -15,11 +15,11 @@ struct TankParams {
     Scalar rho0 = 1000;   ///< [kg/m3]
     Scalar g = 9.81;      ///< [m/s2]
     Scalar dx = 0.0025;   ///< particle spacing [m]
-    /// Surface probes keep this far from the side walls [m]; <= 0: one kernel support of
-    /// the measuring kernel (3 h), where the kernel sees no wall (walls are not counted).
+    /// Surface probes keep this far from the side walls [m] (default 0: the whole tank; the
+    /// side walls at 0 and L mirror the fluid in the surface search, see FreeSurface.hpp).
     Scalar margin = 0;
     Scalar spacing = 0;   ///< surface probe spacing [m]; <= 0: dx
-    SurfaceParams surface; ///< measuring kernel (its dx is overwritten by dx above)
+    SurfaceParams surface; ///< measuring kernel (dx and the side walls are set from above)
 };
 
 struct TankMeasures {

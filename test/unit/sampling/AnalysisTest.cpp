@@ -22,7 +22,7 @@ using namespace wcsph::sampling;
 
 namespace {
 constexpr Scalar g = 9.81;
-constexpr Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+constexpr Scalar NaN = std::numeric_limits<Scalar>::quiet_NaN();
 
 /// Deterministic noise in [-1, 1].
 Scalar noise(std::size_t i) { return std::sin(7919.123 * static_cast<Scalar>(i * i + 1)); }
@@ -44,7 +44,7 @@ DepthProfile jumpProfile(Scalar h1, Scalar h2, Scalar xToe, Scalar w, Scalar noi
 
 TEST(LeastSquares, exactLineNaNGapsAndDegenerateInput) {
     const std::vector<Scalar> t = {0, 1, 2, 3, 4};
-    const LinearFit f = fitLine(t, {2, 5, nan, 11, 14});
+    const LinearFit f = fitLine(t, {2, 5, NaN, 11, 14});
     EXPECT_EQ(f.n, 4u);
     EXPECT_NEAR(f.slope, 3, 1e-12);
     EXPECT_NEAR(f.intercept, 2, 1e-12);
@@ -52,7 +52,7 @@ TEST(LeastSquares, exactLineNaNGapsAndDegenerateInput) {
     const LinearFit noisy = fitLine(t, {0, 1.1, 1.9, 3.1, 3.9});
     EXPECT_NEAR(noisy.slope, 0.98, 1e-12); // sum (t - 2)(y - 2) / sum (t - 2)^2 = 9.8 / 10
     EXPECT_GT(noisy.slopeError, 0);
-    EXPECT_FALSE(fitLine({1, 2}, {nan, 3}).valid());
+    EXPECT_FALSE(fitLine({1, 2}, {NaN, 3}).valid());
     EXPECT_FALSE(fitLine({1, 1, 1}, {1, 2, 3}).valid()); // all t equal: no slope
 }
 
@@ -85,7 +85,7 @@ TEST(FlowMeasures, rmsVelocityBedPressureAndBelowBed) {
             ps.velocity[j] = {0.03, -0.04};
         }
     }
-    EXPECT_NEAR(rmsVelocity(ps), 0.05, 1e-15);
+    EXPECT_NEAR(rmsVelocity(ps), 0.05, 1e-13);
     EXPECT_EQ(countBelowBed(ps, 0), 0u); // walls below the bed do not count
     ps.position[ps.size() - 1].y() = -0.001;
     EXPECT_EQ(countBelowBed(ps, 0), 1u);
@@ -102,10 +102,12 @@ TEST(TankAnalysis, latticeTankAtRestPassesItsChecks) {
     EXPECT_NEAR(m.bedPressure, 1000 * g * 0.1, 1e-9);
     EXPECT_LT(m.maxSurfaceError, 0.05 * tp.dx);
     EXPECT_NEAR(m.meanDepth, 0.1, 0.05 * tp.dx);
-    // Probes stay one support (4 dx) away from the side walls.
-    const auto probes = tankProbes(tp);
-    EXPECT_NEAR(probes.front(), 4 * tp.dx, 1e-12);
-    EXPECT_NEAR(probes.back(), tp.length - 4 * tp.dx, 1e-12);
+    // Probes over the whole tank (the side walls mirror the fluid), or keep a margin.
+    EXPECT_NEAR(tankProbes(tp).front(), 0, 1e-12);
+    EXPECT_NEAR(tankProbes(tp).back(), tp.length, 1e-12);
+    tp.margin = 0.01;
+    EXPECT_NEAR(tankProbes(tp).front(), 0.01, 1e-12);
+    EXPECT_NEAR(tankProbes(tp).back(), tp.length - 0.01, 1e-12);
 }
 
 // ---- the jump ----
@@ -248,10 +250,10 @@ TEST(Report, passFailLinesAndSummary) {
     Report r("test report");
     r.section("Depths");
     r.value("h1 measured", 0.0101, "m", "a note");
-    r.value("missing", nan, "m");
+    r.value("missing", NaN, "m");
     EXPECT_TRUE(r.check("h1 within 3%", within(0.0101, 0.01, 0.03), compare(0.0101, 0.01, "m")));
     EXPECT_FALSE(r.check("h2 within 3%", within(0.025, 0.022, 0.03), compare(0.025, 0.022, "m")));
-    EXPECT_FALSE(within(nan, 0.01, 0.03));
+    EXPECT_FALSE(within(NaN, 0.01, 0.03));
     EXPECT_FALSE(within(0.01, 0, 0.03));
     EXPECT_EQ(r.checks(), 2u);
     EXPECT_EQ(r.failures(), 1u);

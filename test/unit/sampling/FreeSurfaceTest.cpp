@@ -79,3 +79,21 @@ TEST(FreeSurface, dropletsAreIgnored) {
     EXPECT_NEAR(h[0], H, 0.02 * dx);
     EXPECT_EQ(h[1], 0.0);
 }
+
+TEST(FreeSurface, sideWallsMirrorTheFluid) {
+    const Scalar dx = 0.002, H = 0.04, L = 0.1;
+    const ParticleSet ps = test::latticeColumn(0, L, dx, H);
+    SurfaceParams p = params(dx);
+    const std::vector<Scalar> xs = {0, 0.001, 0.004, 0.05, 0.097, L};
+    // Without walls the column ends read low (half the kernel sees no fluid) ...
+    const std::vector<Scalar> open = surfaceDepths(ps, xs, p);
+    EXPECT_LT(open.front(), 0.5 * H);
+    EXPECT_LT(open.back(), 0.5 * H);
+    // ... with the walls at 0 and L mirroring the fluid the surface is flat up to them.
+    p.wallLeft = 0;
+    p.wallRight = L;
+    const std::vector<Scalar> closed = surfaceDepths(ps, xs, p);
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        EXPECT_NEAR(closed[i], H, 0.02 * dx) << "x = " << xs[i];
+    }
+}

@@ -39,7 +39,8 @@ TEST(Hydraulics, energyLossMatchesSpecificEnergies) {
         const Scalar dE = specificEnergy(h1, U1, g) - specificEnergy(h2, q / h2, g);
         EXPECT_NEAR(dE, jumpHeadLoss(h1, h2), 1e-12) << "U1 = " << U1;
     }
-    EXPECT_NEAR(criticalDepth(5.89e-3, g), 0.015242, 1e-6);
+    // dc = (q^2/g)^(1/3) = (3.46921e-5 / 9.81)^(1/3) = 15.235 mm (physics.md: 15.24 mm).
+    EXPECT_NEAR(criticalDepth(5.89e-3, g), 0.0152354, 1e-7);
 }
 
 TEST(Hydraulics, stationaryWavelengths) {

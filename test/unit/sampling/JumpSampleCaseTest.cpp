@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -236,7 +237,8 @@ TEST(JumpSampleRun, latticeJumpPassesAndWritesItsFiles) {
     const ParticleSet ps = latticeJump(0.7);
     c.writeTime("1", ps);
     c.writeTime("2", ps);
-    const SampleSettings s = parse("sections (0.2 0.7 1.2);", channelProps);
+    const SampleSettings s =
+        parse("sections (0.2 0.7 1.2);\naveraging { lastFraction 1; }", channelProps);
     const RunResult r = runQuiet(s, c.options());
     EXPECT_TRUE(r.report.allPassed()) << r.report.text();
     EXPECT_EQ(r.report.checks(), 6u);
@@ -301,30 +303,42 @@ TEST(JumpSampleRun, tankAtRestPassesMovingTankFails) {
 }
 
 TEST(JumpSampleRun, damBreakAgainstStoker) {
+    // Lattice rows of 2 mm hold a bore of 14 mm (7 rows) exactly, so choose the h0 whose
+    // Stoker depth hm is 14 mm (bisection), and move the front at that solution's speed S.
+    Scalar lo = 0.0141, hi = 0.05;
+    for (int it = 0; it < 100; ++it) {
+        const Scalar mid = 0.5 * (lo + hi);
+        (sampling::stoker(mid, 0.01, g).hm < 0.014 ? lo : hi) = mid;
+    }
+    const Scalar h0 = 0.5 * (lo + hi);
+    const auto st = sampling::stoker(h0, 0.01, g);
+    ASSERT_NEAR(st.hm, 0.014, 1e-9);
     TempCase c("dam");
     c.write("constant/particleProperties", damProps);
-    const auto st = sampling::stoker(0.02, 0.01, g);
     for (int k = 0; k <= 4; ++k) {
         const Scalar t = 1 + 0.25 * k;
         const Scalar front = 0.5 + st.S * t;
-        // Whole rows of 2 mm: hm = 14.54 mm would read 14 mm, so the column is cut at 14.5
-        // mm... instead use a depth the lattice can hold exactly: 7 rows = 14 mm, and
-        // check the report against that height with its 3% band.
         const ParticleSet ps = test::latticeColumn(
-            0, 2.5, 0.002, [front](Scalar x) { return x < front ? 0.0145 : 0.01; },
+            0, 2.5, 0.002, [front](Scalar x) { return x < front ? 0.014 : 0.01; },
             [](Scalar) { return 0.0; });
         std::ostringstream name;
         name << t;
         c.writeTime(name.str(), ps);
     }
-    const SampleSettings s = parse("averaging { lastFraction 1; }", damProps);
-    const RunResult r = runQuiet(s, c.options());
-    // Lattice rows of 2 mm make the bore 14 mm (7 rows, -3.7% from hm): the height target
-    // fails, as it should; the speed of the imposed front is Stoker's S.
-    EXPECT_TRUE(hasLine(r.report, "PASS  bore speed within 3% of Stoker S")) << r.report.text();
-    EXPECT_TRUE(hasLine(r.report, "FAIL  bore height within 3% of Stoker hm"))
-        << r.report.text();
+    std::ostringstream dict;
+    dict << std::setprecision(17) << "averaging { lastFraction 1; }\ndamBreak { h0 " << h0
+         << "; }\n";
+    const RunResult r = runQuiet(parse(dict.str(), damProps), c.options());
+    EXPECT_TRUE(r.report.allPassed()) << r.report.text();
+    EXPECT_EQ(r.report.checks(), 2u);
     EXPECT_TRUE(fs::exists(c.dir() / "postProcessing/jumpSample/front.dat"));
+    // Against the case's own h0 = 0.02 (hm = 14.54 mm, S = 0.4183 m/s) both targets fail.
+    const RunResult wrong = runQuiet(parse("averaging { lastFraction 1; }", damProps),
+                                     c.options());
+    EXPECT_TRUE(hasLine(wrong.report, "FAIL  bore speed within 3% of Stoker S"))
+        << wrong.report.text();
+    EXPECT_TRUE(hasLine(wrong.report, "FAIL  bore height within 3% of Stoker hm"))
+        << wrong.report.text();
 }
 
 TEST(JumpSampleRun, plotsWithGnuplot) {

@@ -344,13 +344,13 @@ void tankReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     const sampling::TankParams& tp = s.tank;
     const Scalar c = std::sqrt(tp.g * tp.depth);
     const Scalar pRef = tp.rho0 * tp.g * tp.depth;
-    Scalar rms = 0, pErr = 0, pWorst = nan, hErr = 0;
+    Scalar rms = 0, pErr = -1, pWorst = nan, hErr = 0;
     for (std::size_t i : window) {
         const sampling::TankMeasures& m = samples[i].tank;
         rms = std::max(rms, m.rmsVelocity);
         const Scalar e = std::abs(m.bedPressure / pRef - 1);
-        if (!(e <= pErr)) { // also catches NaN
-            pErr = e;
+        if (!(e <= pErr)) { // also takes a NaN, which then fails the target
+            pErr = std::isfinite(e) ? e : std::numeric_limits<Scalar>::infinity();
             pWorst = m.bedPressure;
         }
         hErr = std::max(hErr, m.maxSurfaceError);
@@ -501,7 +501,7 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
         if (std::find(fieldIdx.begin(), fieldIdx.end(), i) != fieldIdx.end()) {
             writeParticlesDat(result.outputDir / name / "particles.dat", ps, t);
         }
-        log << "Time = " << name << "  particles " << ps.size() << ", mean depth "
+        log << "Time = " << name << "  particles " << ps.size() << ", mean h(x) "
             << number(sampling::meanDepth(a.profile, s.profileFrom, s.profileTo)) << " m\n";
         samples.push_back(std::move(a));
     }
@@ -572,11 +572,11 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
         pr.xMin = s.profileFrom;
         pr.xMax = s.profileTo;
         pr.yMax = 1.3 * top;
-        // About a third of the on-screen particle spacing for a wide picture (1400 px),
-        // larger for the true-aspect pictures of a tank.
+        // Dots about 3/4 of the on-screen row spacing: rows stay apart, and in the wide
+        // (depth-stretched) pictures the dots of a row merge into a band, like a field.
         const Scalar width = pr.xMax - pr.xMin;
-        const Scalar pxPerDx = (width / pr.yMax <= 4 ? 900.0 : 1400.0) * s.dx / width;
-        pr.pointSize = std::clamp(pxPerDx / 6.0, 0.15, 1.5);
+        const Scalar pxPerM = width / pr.yMax <= 4 ? 720.0 / width : 340.0 / pr.yMax;
+        pr.pointSize = std::clamp(pxPerM * s.dx / 12.0, 0.15, 2.0);
         result.pngs = makePlots(pr, log);
     }
     return result;

@@ -163,6 +163,11 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
     s.surface.bedY = 0;
     s.surface.yMax = s.yMax;
     s.surface.level = profile.getOrDefault<Scalar>("level", 0.5);
+    if (s.caseType == "tank") {
+        // Closed tank: the side walls mirror the fluid in the surface search.
+        s.surface.wallLeft = 0;
+        s.surface.wallRight = s.length;
+    }
     if (!(s.surface.level > 0 && s.surface.level < 1)) {
         throw profile.error("level", "the fluid-fraction level must be in (0, 1)");
     }
