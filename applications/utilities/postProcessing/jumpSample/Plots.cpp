@@ -69,7 +69,7 @@ std::string plotScript(const PlotRequest& r, std::vector<std::string>& pngs) {
           << "set output 'surfaceProfile.png.tmp'\n"
           << "set title \"" << r.title << ": free surface h(x)\" noenhanced\n"
           << "set ylabel 'depth h [m]'\n"
-          << "set key top left\n"
+          << "set key below horizontal\n"
           << "plot ";
         bool first = true;
         for (const std::string& t : r.profileTimes) {
