@@ -51,7 +51,8 @@ void updateGhostWalls(ParticleSet& ps, const CellList& cells, const Kernel& K,
     for (std::ptrdiff_t w = 0; w < n; ++w) {
         const std::uint32_t k = wallIndex[w];
         const Vector2 node = ps.mirror[k];
-        Scalar sumW = 0, sumP = 0, sumRho = 0;
+        const Vector2 xk = x[k];
+        Scalar sumW = 0, sumP = 0;
         Vector2 sumU = Vector2::Zero();
         cells.forEachRowRange(node, [&](std::uint32_t b, std::uint32_t e) {
             for (std::uint32_t j = b; j < e; ++j) {
@@ -64,8 +65,7 @@ void updateGhostWalls(ParticleSet& ps, const CellList& cells, const Kernel& K,
                 }
                 const Scalar wV = K.W(r2) * m[j] / rho[j];
                 sumW += wV;
-                sumP += p[j] * wV;
-                sumRho += rho[j] * wV;
+                sumP += (p[j] + rho[j] * wp.g.dot(xk - x[j])) * wV;
                 sumU += u[j] * wV;
             }
         });
@@ -76,13 +76,12 @@ void updateGhostWalls(ParticleSet& ps, const CellList& cells, const Kernel& K,
             continue;
         }
         const Scalar inv = 1.0 / sumW;
-        const Scalar rhoI = sumRho * inv;
         const Vector2 uI = sumU * inv;
-        const Scalar pK = sumP * inv + rhoI * wp.g.dot(x[k] - node);
+        const Scalar pK = sumP * inv;
         ps.p[k] = pK;
         ps.rho[k] = wp.rho0 + pK / c02;
         if (wp.slip == WallSlip::freeSlip) {
-            Vector2 nrm = node - x[k];
+            Vector2 nrm = node - xk;
             const Scalar len = nrm.norm();
             nrm /= (len > 0 ? len : 1.0);
             ps.velocity[k] = uI - 2.0 * uI.dot(nrm) * nrm;

@@ -42,7 +42,7 @@ std::string describe(const ParticleSet& ps, std::size_t i) {
 template <class Kernel> class SchemeImpl final : public SchemeImplBase {
 public:
     SchemeImpl(const SchemeParams& p, ParticleSet& ps, boundaries::OpenBoundaries* open)
-        : ps_(ps), open_(open), K_(p.h) {
+        : ps_(ps), open_(open && open->active() ? open : nullptr), K_(p.h) {
         params = p;
         const Scalar skin = p.skin * p.h;
         cells_ = CellList(p.lo, p.hi, K_.support() + skin);
@@ -100,15 +100,18 @@ public:
         evaluated_ = false;
         const std::size_t n = ps_.size();
         double t0 = now();
-        x0_ = ps_.position;
-        u0_ = ps_.velocity;
-        rho0_ = ps_.rho;
+        x0_.resize(n);
+        u0_.resize(n);
+        rho0_.resize(n);
         const Scalar half = 0.5 * dt;
         const auto sn = static_cast<std::ptrdiff_t>(n);
         const EosParams eos = params.eos;
-        // Predictor.
+        // Save the state at t^n, then the predictor.
 #pragma omp parallel for schedule(static) if (sn > 2048)
         for (std::ptrdiff_t i = 0; i < sn; ++i) {
+            x0_[i] = ps_.position[i];
+            u0_[i] = ps_.velocity[i];
+            rho0_[i] = ps_.rho[i];
             if (ps_.kind[i] != ParticleKind::fluid) {
                 continue;
             }
@@ -142,11 +145,7 @@ public:
             ps_.rho[i] = rho0_[i] * (2.0 - eps) / (2.0 + eps);
             ps_.p[i] = pressure(ps_.rho[i], eos);
         }
-        std::size_t nFluid = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            nFluid += ps_.kind[i] == ParticleKind::fluid;
-        }
-        particleSteps += nFluid;
+        particleSteps += nFluid_;
         if (open_) {
             open_->advect(ps_, x0_, dt);
             open_->transfer(ps_);
@@ -169,10 +168,12 @@ private:
         (void)outside; // reported by checkState with the particle named
         ps_.permute(cells_.order());
         wallIndex_.clear();
+        nFluid_ = 0;
         for (std::size_t i = 0; i < ps_.size(); ++i) {
             if (ps_.kind[i] == ParticleKind::wall) {
                 wallIndex_.push_back(static_cast<std::uint32_t>(i));
             }
+            nFluid_ += ps_.kind[i] == ParticleKind::fluid;
         }
         const std::size_t n = ps_.size();
         accN_.resize(n);
@@ -306,8 +307,10 @@ private:
         }
     }
 
-    /// A fluid particle is across a wall when it lies behind the wall surface of its nearest
-    /// ghost particle (surface point halfway to the mirror node, normal towards the node).
+    /// A fluid particle is across a wall when it lies more than half a spacing behind the
+    /// wall surface of its nearest ghost particle (surface point halfway to the mirror node,
+    /// normal towards the node). Touching the wall is not crossing it: in a violent impact a
+    /// fluid particle can graze the surface (seen: 0.02 dx below it) and be pushed back.
     void checkWalls(Scalar time) {
         const auto n = static_cast<std::ptrdiff_t>(ps_.size());
         const Scalar s2 = K_.support2();
@@ -338,7 +341,8 @@ private:
                 const Vector2 xk = ps_.position[kBest];
                 const Vector2 node = ps_.mirror[kBest];
                 const Vector2 surf = 0.5 * (xk + node);
-                if ((xi - surf).dot(node - xk) < 0) {
+                const Vector2 nrm = (node - xk).normalized();
+                if ((xi - surf).dot(nrm) < -0.5 * params.dx) {
                     bad = std::min(bad, i);
                 }
             }
@@ -363,6 +367,7 @@ private:
     std::vector<Scalar> rho0_, drhoN_, drhoH_;
     bool evaluated_ = false;
     std::uint64_t steps_ = 0;
+    std::size_t nFluid_ = 0;
 };
 
 } // namespace
