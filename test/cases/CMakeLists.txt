@@ -30,3 +30,21 @@ if(TARGET jumpGenerate)
                          generate.allrunTest.fullJump generate.allrunTest.wetDamBreak
                          PROPERTIES LABELS "case;generate" TIMEOUT 120)
 endif()
+
+# The tutorials' 'Allrun -test' through jumpGenerate, wcsphFoam, jumpSample and particlesToVTK.
+# The hydrostatic tank must also pass its report's targets (jumpSample -check).
+if(TARGET wcsphFoam AND TARGET jumpSample AND TARGET particlesToVTK)
+    set(apps $<TARGET_FILE:jumpGenerate> $<TARGET_FILE:wcsphFoam> $<TARGET_FILE:jumpSample>
+             $<TARGET_FILE:particlesToVTK>)
+    add_test(NAME tutorial.hydrostaticTank
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}
+                     ${tutorials}/validation/hydrostaticTank ${apps} -check)
+    foreach(case hydraulicJump/fullJump hydraulicJump/undularJump validation/wetDamBreak)
+        get_filename_component(name ${case} NAME)
+        add_test(NAME tutorial.${name}
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}
+                         ${tutorials}/${case} ${apps})
+    endforeach()
+    set_tests_properties(tutorial.hydrostaticTank tutorial.fullJump tutorial.undularJump
+                         tutorial.wetDamBreak PROPERTIES LABELS "case;tutorial" TIMEOUT 600)
+endif()
