@@ -2,6 +2,7 @@
 
 #include "io/case/TimeFolder.hpp"
 #include "io/dictionary/Dictionary.hpp"
+#include "core/Error.hpp"
 #include "io/fields/ParticleFields.hpp"
 
 #include <iomanip>
@@ -56,8 +57,63 @@ fs::path writeFailedState(const io::Time& runTime, const ParticleSet& ps,
     return runTime.caseDir() / name;
 }
 
+namespace {
+
+std::string point(const Vector2& x) {
+    std::ostringstream s;
+    s << std::setprecision(8) << '(' << x.x() << ", " << x.y() << ')';
+    return s.str();
+}
+
+/// Refuse, before the first step, particles that the run could never start from: outside
+/// the domain box of constant/particleProperties (the cell grid) or, for fluid, deep behind
+/// a wall (below the bed, or outside the side walls of a tank). Without this the scheme
+/// would stop at t = start as a "divergence" and write a failed.<time>/ folder into the case
+/// for what is an input error. The wall margin (one dx behind the wall surface) is wider
+/// than the scheme's crossing test (half a dx), so a state the run itself wrote is never
+/// refused on restart.
+void checkStartParticles(const fs::path& timeDir, const ParticleSet& ps) {
+    const fs::path propsFile = timeDir.parent_path() / "constant" / "particleProperties";
+    const auto props = io::Dictionary::read(propsFile);
+    const io::Dictionary& domain = props.subDict("domain");
+    const Vector2 lo = domain.get<Vector2>("min");
+    const Vector2 hi = domain.get<Vector2>("max");
+    const double dx = props.get<double>("dx");
+    const bool tank = props.getOrDefault<std::string>("type", "channel") == "tank";
+    const double length = tank ? props.get<double>("length") : 0.0;
+    const fs::path positions = timeDir / "particles" / "positions";
+
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const Vector2& x = ps.position[i];
+        std::string why;
+        if (!(x.x() >= lo.x() && x.x() <= hi.x() && x.y() >= lo.y() && x.y() <= hi.y())) {
+            why = "is outside the domain box " + point(lo) + " - " + point(hi) +
+                  " of constant/particleProperties";
+        } else if (ps.kind[i] == ParticleKind::fluid && x.y() < -dx) {
+            why = "is below the bed (y = 0): fluid must start on the fluid side of the walls";
+        } else if (ps.kind[i] == ParticleKind::fluid && tank &&
+                   (x.x() < -dx || x.x() > length + dx)) {
+            std::ostringstream s;
+            s << "is outside the tank walls (x = 0 and x = " << length
+              << "): fluid must start on the fluid side of the walls";
+            why = s.str();
+        }
+        if (!why.empty()) {
+            throw InputError(positions.string(), io::fieldValueLine(positions, i), "",
+                             "particle " + std::to_string(i) + " (id " +
+                                 std::to_string(ps.id[i]) + ", " + kindName(ps.kind[i]) +
+                                 ") at " + point(x) + " " + why +
+                                 "; the run is not started");
+        }
+    }
+}
+
+} // namespace
+
 void readBufferState(const fs::path& timeDir, const ParticleSet& ps,
                      boundaries::OpenBoundaries& open) {
+    // wcsphFoam calls this right after reading the start particles: the place to check them.
+    checkStartParticles(timeDir, ps);
     const fs::path file = timeDir / "uniform" / "buffers";
     if (!fs::exists(file)) {
         open.setNextId(ps.nextId());

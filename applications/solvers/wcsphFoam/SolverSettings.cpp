@@ -1,10 +1,18 @@
 #include "SolverSettings.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace wcsph::solver {
 
 namespace {
+
+/// A number as the user would write it (6 significant digits, no trailing zeros).
+std::string show(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
 
 Vector2 readGravity(const io::Dictionary& d) {
     return d.get<Vector2>("g");
@@ -49,30 +57,30 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
                                                    : kernels::KernelType::renormalisedGaussian;
     p.dx = particles.get<double>("dx");
     if (!(p.dx > 0)) {
-        throw particles.error("dx", "must be positive");
+        throw particles.error("dx", "must be positive, found " + show(p.dx));
     }
     const double defaultHByDx =
         p.kernel == kernels::KernelType::wendlandC2 ? 2.0 : 4.0 / 3.0;
     const double hByDx = schemes.getOrDefault<double>("hByDx", defaultHByDx);
     if (!(hByDx >= 0.5 && hByDx <= 4)) {
-        throw schemes.error("hByDx", "must be between 0.5 and 4, found " + std::to_string(hByDx));
+        throw schemes.error("hByDx", "must be between 0.5 and 4, found " + show(hByDx));
     }
     p.h = hByDx * p.dx;
     p.eos.rho0 = physical.get<double>("rho0");
     if (!(p.eos.rho0 > 0)) {
-        throw physical.error("rho0", "must be positive");
+        throw physical.error("rho0", "must be positive, found " + show(p.eos.rho0));
     }
     p.g = readGravity(physical);
     p.eos.c0 = particles.get<double>("c0");
     if (!(p.eos.c0 > 0)) {
-        throw particles.error("c0", "must be positive");
+        throw particles.error("c0", "must be positive, found " + show(p.eos.c0));
     }
 
     const io::Dictionary visc = schemes.subDictOrEmpty("viscosity");
     visc.checkKeys({"alpha"});
     p.alpha = visc.getOrDefault<double>("alpha", 0.02);
     if (!(p.alpha >= 0)) {
-        throw visc.error("alpha", "must be >= 0");
+        throw visc.error("alpha", "must be >= 0, found " + show(p.alpha));
     }
     const io::Dictionary diff = schemes.subDictOrEmpty("densityDiffusion");
     diff.checkKeys({"type", "delta"});
@@ -83,7 +91,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
                                                  : sph::DensityDiffusion::fourtakas;
     p.delta = diff.getOrDefault<double>("delta", 0.1);
     if (!(p.delta >= 0 && p.delta <= 1)) {
-        throw diff.error("delta", "must be between 0 and 1");
+        throw diff.error("delta", "must be between 0 and 1, found " + show(p.delta));
     }
     const io::Dictionary walls = schemes.subDictOrEmpty("walls");
     walls.checkKeys({"slip"});
@@ -101,18 +109,19 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
         const double c = controlDict.get<double>("maxCo");
         if (inSchemes && c != cfl) {
             throw controlDict.error("maxCo", "differs from 'cfl' in system/sphSchemes (" +
-                                                 std::to_string(cfl) + "); give only one");
+                                                 show(cfl) + "); give only one");
         }
         cfl = c;
     }
     if (!(cfl > 0 && cfl <= 1)) {
-        throw (inControl ? controlDict.error("maxCo", "CFL number must be in (0, 1]")
-                         : schemes.error("cfl", "CFL number must be in (0, 1]"));
+        const std::string why = "CFL number must be in (0, 1], found " + show(cfl) +
+                                (cfl > 1 ? " (CFL above 1 is unstable)" : "");
+        throw(inControl ? controlDict.error("maxCo", why) : schemes.error("cfl", why));
     }
     p.cfl = cfl;
     p.densityBand = schemes.getOrDefault<double>("densityBand", 0.1);
     if (!(p.densityBand > 0)) {
-        throw schemes.error("densityBand", "must be positive");
+        throw schemes.error("densityBand", "must be positive, found " + show(p.densityBand));
     }
     p.skin = schemes.getOrDefault<double>("skin", 0.1);
     if (!(p.skin >= 0 && p.skin <= 1)) {

@@ -11,6 +11,7 @@
 #include "io/case/TimeFolder.hpp"
 #include "io/dictionary/Dictionary.hpp"
 #include "io/fields/ParticleFields.hpp"
+#include "io/fields/VtkWriter.hpp"
 #include "sph/schemes/WcsphScheme.hpp"
 
 #include <omp.h>
@@ -169,6 +170,9 @@ int run(Args& args) {
             const double t0 = wallSince();
             solver::writeTimeFolder(runTime, ps, open);
             runTime.purge();
+            if (settings.writeVTK) {
+                io::writeVtkTime(caseDir, ps, runTime.value(), runTime.timeIndex());
+            }
             ioSeconds += wallSince() - t0;
             std::cout << "Time = " << runTime.timeName() << "\n    deltaT = " << dt << "  ";
             printCounts(ps);
