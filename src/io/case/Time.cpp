@@ -187,14 +187,22 @@ Time::Time(const fs::path& caseDir, const Dictionary& dict, bool forceLatest)
             return t.second == want || std::abs(t.first - st) <= timeTol(t.first, st);
         });
         if (it == times.end()) {
+            std::string have;
+            for (const auto& t : times) {
+                have += (have.empty() ? "" : " ") + t.second;
+            }
             throw dict.error("startTime", "no time folder '" + want + "' in case " +
-                                              caseDir_.string());
+                                              caseDir_.string() +
+                                              (times.empty() ? " (it has none; run "
+                                                               "jumpGenerate first)"
+                                                             : " (it has: " + have + ")"));
         }
         startName_ = it->second;
     } else {
         if (times.empty()) {
             throw dict.error("startFrom", "no time folder in case " + caseDir_.string() +
-                                              " (" + startFrom + ")");
+                                              " (" + startFrom +
+                                              "); run jumpGenerate first, it writes 0/");
         }
         startName_ = startFrom == "firstTime" ? times.front().second : times.back().second;
     }

@@ -62,7 +62,7 @@ class FieldWriter {
 public:
     FieldWriter(const std::filesystem::path& file, WriteFormat format, FieldClass cls,
                 const FieldWriteOptions& opt, std::size_t n)
-        : file_(file), format_(format) {
+        : file_(file) {
         buffer_.resize(1 << 20);
         os_.rdbuf()->pubsetbuf(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
         os_.open(file, std::ios::binary | std::ios::trunc);
@@ -92,7 +92,6 @@ public:
 
 private:
     std::filesystem::path file_;
-    WriteFormat format_;
     std::vector<char> buffer_;
     std::ofstream os_;
 };
@@ -378,12 +377,18 @@ private:
                               " and ')', the file ends " + std::to_string(have) +
                               " bytes after '('");
         }
+        // need == 0 (an empty field) leaves data() null: memcpy must not see it (UB, found
+        // by the fields fuzzer: test/fuzz/regressions/fields/emptyBinaryField).
         if (cls_ == FieldClass::label) {
             out_.label.resize(out_.count);
-            std::memcpy(out_.label.data(), text_.data() + start, need);
+            if (need > 0) {
+                std::memcpy(out_.label.data(), text_.data() + start, need);
+            }
         } else {
             out_.real.resize(out_.count * components());
-            std::memcpy(out_.real.data(), text_.data() + start, need);
+            if (need > 0) {
+                std::memcpy(out_.real.data(), text_.data() + start, need);
+            }
             for (std::size_t i = 0; i < out_.real.size(); ++i) {
                 if (!std::isfinite(out_.real[i])) {
                     throw errorNoLine("value " + std::to_string(i / components()) + " is " +
@@ -631,6 +636,18 @@ std::vector<Vector2> readVectorField(const std::filesystem::path& file) {
 
 std::vector<Label> readLabelField(const std::filesystem::path& file) {
     return parseField(file, FieldClass::label).label;
+}
+
+int fieldValueLine(const std::filesystem::path& file, std::size_t index) {
+    for (const FieldClass cls : {FieldClass::vector, FieldClass::scalar, FieldClass::label}) {
+        try {
+            const ParsedField f = parseField(file, cls, true);
+            return index < f.valueLines.size() ? f.valueLines[index] : 0;
+        } catch (const Error&) {
+            // wrong class (or a broken file): try the next class, 0 in the end
+        }
+    }
+    return 0;
 }
 
 void writeParticles(const std::filesystem::path& dir, const ParticleSet& particles,

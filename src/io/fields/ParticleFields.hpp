@@ -47,6 +47,11 @@ std::vector<Scalar> readScalarField(const std::filesystem::path& file);
 std::vector<Vector2> readVectorField(const std::filesystem::path& file);
 std::vector<Label> readLabelField(const std::filesystem::path& file);
 
+/// Line of value 'index' in an ascii field file of any class, or 0 (binary file, index out
+/// of range, unreadable file). For messages about a value that reads well but makes no
+/// sense, e.g. a particle outside the domain: "0/particles/positions:57: particle 40 ...".
+int fieldValueLine(const std::filesystem::path& file, std::size_t index);
+
 // ---- a whole particle set ----
 /// Write every field of 'particles' into 'dir' (created if missing). The caller makes the
 /// write atomic by writing into a temporary time folder (see io/case/TimeFolder.hpp).

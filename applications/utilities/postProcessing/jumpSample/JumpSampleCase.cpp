@@ -74,21 +74,39 @@ struct Sampled {
     sampling::TankMeasures tank;             // tank
 };
 
+/// The output files of a run, held back until every time is read and every report computed:
+/// a case with a broken time folder gets no half-written postProcessing/ (nothing at all).
+class PendingFiles {
+public:
+    void add(const fs::path& file, std::string text) {
+        files_.emplace_back(file, std::move(text));
+    }
+    void writeAll() const {
+        for (const auto& [file, text] : files_) {
+            fs::create_directories(file.parent_path());
+            io::writeFileAtomic(file, text);
+        }
+    }
+
+private:
+    std::vector<std::pair<fs::path, std::string>> files_;
+};
+
 std::size_t countNonWall(const ParticleSet& ps) {
     return ps.size() - ps.count(ParticleKind::wall);
 }
 
-void writeSurface(const fs::path& file, const sampling::DepthProfile& p, Scalar t) {
+void writeSurface(PendingFiles& out, const fs::path& file, const sampling::DepthProfile& p, Scalar t) {
     std::ostringstream os;
     os << "# Free-surface depth at t = " << fmt(t) << " s (0.5 level of the kernel fluid "
        << "fraction; jumpSample)\n# x [m]  h [m]\n";
     for (std::size_t i = 0; i < p.size(); ++i) {
         os << fmt(p.x[i]) << " " << fmt(p.h[i]) << "\n";
     }
-    io::writeFileAtomic(file, os.str());
+    out.add(file, os.str());
 }
 
-void writeParticlesDat(const fs::path& file, const ParticleSet& ps, Scalar t) {
+void writeParticlesDat(PendingFiles& out, const fs::path& file, const ParticleSet& ps, Scalar t) {
     std::ostringstream os;
     os << "# Non-wall particles at t = " << fmt(t) << " s, for the field pictures\n"
        << "# x [m]  y [m]  |U| [m/s]  rho [kg/m3]  kind (0 fluid, 2 inlet, 3 outlet)\n";
@@ -100,10 +118,10 @@ void writeParticlesDat(const fs::path& file, const ParticleSet& ps, Scalar t) {
            << fmt(ps.velocity[j].norm(), 6) << " " << fmt(ps.rho[j]) << " "
            << static_cast<int>(ps.kind[j]) << "\n";
     }
-    io::writeFileAtomic(file, os.str());
+    out.add(file, os.str());
 }
 
-void writeProbes(const fs::path& file, const std::vector<Scalar>& sections,
+void writeProbes(PendingFiles& out, const fs::path& file, const std::vector<Scalar>& sections,
                  const std::vector<Sampled>& samples) {
     std::ostringstream os;
     for (std::size_t i = 0; i < sections.size(); ++i) {
@@ -121,18 +139,18 @@ void writeProbes(const fs::path& file, const std::vector<Scalar>& sections,
         }
         os << "\n";
     }
-    io::writeFileAtomic(file, os.str());
+    out.add(file, os.str());
 }
 
 /// A two-column (time, value) file; NaN rows are written as "nan" so that gaps show.
-void writeSeries(const fs::path& file, const std::string& header,
+void writeSeries(PendingFiles& out, const fs::path& file, const std::string& header,
                  const std::vector<Scalar>& t, const std::vector<Scalar>& v) {
     std::ostringstream os;
     os << header;
     for (std::size_t i = 0; i < t.size(); ++i) {
         os << fmt(t[i]) << " " << (std::isfinite(v[i]) ? fmt(v[i]) : "nan") << "\n";
     }
-    io::writeFileAtomic(file, os.str());
+    out.add(file, os.str());
 }
 
 std::string windowText(const std::vector<Sampled>& samples, const std::vector<std::size_t>& w) {
@@ -447,7 +465,7 @@ std::vector<std::size_t> windowIndices(const Averaging& a, const std::vector<Sca
 RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
     RunResult result;
     result.outputDir = o.caseDir / "postProcessing" / "jumpSample";
-    fs::create_directories(result.outputDir);
+    PendingFiles out;
 
     // Times with particles only (a time folder may hold uniform/ alone).
     std::vector<std::pair<Scalar, std::string>> times;
@@ -496,16 +514,15 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
         } else if (s.type == ReportType::tank) {
             a.tank = sampling::measureTank(ps, s.tank);
         }
-        fs::create_directories(result.outputDir / name);
-        writeSurface(result.outputDir / name / "surface.dat", a.profile, t);
+        writeSurface(out, result.outputDir / name / "surface.dat", a.profile, t);
         if (std::find(fieldIdx.begin(), fieldIdx.end(), i) != fieldIdx.end()) {
-            writeParticlesDat(result.outputDir / name / "particles.dat", ps, t);
+            writeParticlesDat(out, result.outputDir / name / "particles.dat", ps, t);
         }
         log << "Time = " << name << "  particles " << ps.size() << ", mean h(x) "
             << number(sampling::meanDepth(a.profile, s.profileFrom, s.profileTo)) << " m\n";
         samples.push_back(std::move(a));
     }
-    writeProbes(result.outputDir / "depthProbes.dat", s.sections, samples);
+    writeProbes(out, result.outputDir / "depthProbes.dat", s.sections, samples);
 
     Report& r = result.report;
     const std::string caseName = fs::weakly_canonical(fs::absolute(o.caseDir)).filename().string();
@@ -514,7 +531,7 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
     if (s.type == ReportType::jump) {
         std::vector<Scalar> toe;
         jumpReport(s, samples, window, o.caseDir, r, toe);
-        writeSeries(result.outputDir / "toe.dat",
+        writeSeries(out, result.outputDir / "toe.dat",
                     std::string("# Jump toe (") +
                         (s.jump.undular ? "first crest" : "first rise to h1 + (h2 - h1)/2") +
                         "), nan where none\n# Time  x_toe [m]\n",
@@ -523,7 +540,7 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
     } else if (s.type == ReportType::damBreak) {
         std::vector<Scalar> front;
         damBreakReport(s, samples, window, r, front);
-        writeSeries(result.outputDir / "front.dat",
+        writeSeries(out, result.outputDir / "front.dat",
                     "# Bore front (last x where depth >= h1 + (hm - h1)/2), nan where none\n"
                     "# Time  x_front [m]\n",
                     values, front);
@@ -541,10 +558,11 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
                << fmt(a.tank.bedPressure / pRef) << " " << fmt(a.tank.maxSurfaceError / s.dx)
                << "\n";
         }
-        io::writeFileAtomic(result.outputDir / "tank.dat", os.str());
+        out.add(result.outputDir / "tank.dat", os.str());
         levels = {{"H", s.tank.depth}};
     }
-    io::writeFileAtomic(result.outputDir / "report.dat", r.text());
+    out.add(result.outputDir / "report.dat", r.text());
+    out.writeAll();
 
     if (plots) {
         PlotRequest pr;

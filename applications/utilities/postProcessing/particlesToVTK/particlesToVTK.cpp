@@ -65,6 +65,15 @@ int run(const Args& args) {
                     (all.empty() ? " (it has none)" : ""));
     }
     const auto entries = indexTimes(caseDir, all);
+    // Read every selected time once before writing anything: a broken field file in any
+    // of them stops the conversion with the case untouched (no VTK/ with half the times).
+    // Reading is cheap next to writing the .vtp files.
+    for (const auto& [value, name] : selected) {
+        const fs::path particles = caseDir / name / "particles";
+        if (fs::is_directory(particles)) {
+            (void)io::readParticles(particles);
+        }
+    }
     const fs::path vtkDir = caseDir / "VTK";
     io::PvdCollection pvd(vtkDir / "particles.pvd");
 
