@@ -48,3 +48,68 @@ if(TARGET wcsphFoam AND TARGET jumpSample AND TARGET particlesToVTK)
     set_tests_properties(tutorial.hydrostaticTank tutorial.fullJump tutorial.undularJump
                          tutorial.wetDamBreak PROPERTIES LABELS "case;tutorial" TIMEOUT 600)
 endif()
+
+# Reliability (issue 6): the broken-input corpus (one test per case folder of test/broken/
+# cases), SIGKILL at random moments, SIGINT/SIGTERM, exact restart, divergence diagnosis
+# and determinism. See doc/reliability.md.
+if(TARGET jumpGenerate AND TARGET wcsphFoam AND TARGET jumpSample AND TARGET particlesToVTK)
+    set(brokenDir ${PROJECT_SOURCE_DIR}/test/broken)
+    file(GLOB brokenCases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${brokenDir}/cases/*)
+    foreach(caseDir ${brokenCases})
+        if(IS_DIRECTORY ${caseDir})
+            get_filename_component(name ${caseDir} NAME)
+            add_test(NAME broken.${name}
+                     COMMAND bash ${brokenDir}/run.sh
+                             -jumpGenerate $<TARGET_FILE:jumpGenerate>
+                             -wcsphFoam $<TARGET_FILE:wcsphFoam>
+                             -jumpSample $<TARGET_FILE:jumpSample>
+                             -particlesToVTK $<TARGET_FILE:particlesToVTK> ${name})
+            set_tests_properties(broken.${name} PROPERTIES LABELS "case;broken" TIMEOUT 120)
+        endif()
+    endforeach()
+
+    set(solverArgs $<TARGET_FILE:jumpGenerate> $<TARGET_FILE:wcsphFoam>)
+    add_test(NAME solver.kill
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solverKill.sh ${solverArgs} 8)
+    add_test(NAME solver.signals
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solverSignals.sh ${solverArgs})
+    add_test(NAME solver.restart
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solverRestart.sh ${solverArgs}
+                     ${PROJECT_SOURCE_DIR})
+    add_test(NAME solver.divergence
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solverDivergence.sh ${solverArgs})
+    add_test(NAME solver.determinism
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solverDeterminism.sh ${solverArgs}
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties(solver.kill solver.signals solver.restart solver.divergence
+                         solver.determinism PROPERTIES LABELS "case;solver" TIMEOUT 600)
+endif()
+
+# Uniform flow through both buffers: depth and discharge conserved, no particle lost.
+if(TARGET wcsphFoam AND TARGET jumpSample)
+    add_test(NAME case.uniformChannel
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/uniformChannel.sh
+                     ${CMAKE_CURRENT_SOURCE_DIR}/uniformChannel $<TARGET_FILE:jumpGenerate>
+                     $<TARGET_FILE:wcsphFoam> $<TARGET_FILE:jumpSample>)
+    set_tests_properties(case.uniformChannel PROPERTIES LABELS "case" TIMEOUT 300)
+endif()
+
+# The fuzz targets (test/fuzz) replayed without libFuzzer on their seed corpus and on the
+# regression inputs (crashes the fuzzers found): plain executables, so that every build,
+# the sanitizer one included, keeps the fixed crashes fixed. Fuzzing itself:
+# test/fuzz/runFuzzers.sh (clang).
+set(fuzzDir ${PROJECT_SOURCE_DIR}/test/fuzz)
+if(TARGET wcsph_dictionary AND TARGET wcsph_fields)
+    add_executable(dictionaryReplay ${fuzzDir}/DictionaryFuzz.cpp ${fuzzDir}/ReplayMain.cpp)
+    target_link_libraries(dictionaryReplay PRIVATE wcsph_dictionary)
+    add_executable(fieldsReplay ${fuzzDir}/FieldsFuzz.cpp ${fuzzDir}/ReplayMain.cpp)
+    target_link_libraries(fieldsReplay PRIVATE wcsph_fields)
+    foreach(name dictionary fields)
+        set(inputs ${fuzzDir}/corpus/${name})
+        if(IS_DIRECTORY ${fuzzDir}/regressions/${name})
+            list(APPEND inputs ${fuzzDir}/regressions/${name})
+        endif()
+        add_test(NAME fuzz.replay.${name} COMMAND ${name}Replay ${inputs})
+        set_tests_properties(fuzz.replay.${name} PROPERTIES LABELS "fuzz" TIMEOUT 120)
+    endforeach()
+endif()
