@@ -74,7 +74,8 @@ int runChannel(std::int64_t n, int steps) {
     for (int s = 0; s < steps; ++s) {
         step();
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double ps = static_cast<double>(scheme.particleSteps() - s0);
     const double in = static_cast<double>(scheme.interactions() - i0);
     std::printf("particles %zu (fluid %.0f), steps %d, threads %d\n", c.set.size(), ps / steps,
@@ -116,7 +117,8 @@ int runTank(double dx, double endTime) {
         time += dt;
         ++steps;
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double sum2 = 0, pBed = 0, yTop = 0;
     std::size_t n = 0, nBed = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {

@@ -6,20 +6,25 @@
 
 namespace wcsph {
 
-CellList::CellList(const Vector2& lo, const Vector2& hi, double cellSize)
-    : lo_(lo), hi_(hi), cellSize_(cellSize), invCell_(1.0 / cellSize) {
+CellList::CellList(const Vector2& lo, const Vector2& hi, double cellSize, int xSplit)
+    : lo_(lo), hi_(hi), cellSize_(cellSize), invCell_(1.0 / cellSize), xSplit_(xSplit) {
     if (!(cellSize > 0) || !(hi.x() > lo.x()) || !(hi.y() > lo.y())) {
         throw Error("CellList: empty box or non-positive cell size");
     }
-    // +1 so that x == hi still falls inside, +2 for the ghost ring.
-    nx_ = static_cast<int>(std::floor((hi.x() - lo.x()) * invCell_)) + 1 + 2;
+    if (xSplit < 1 || xSplit > 16) {
+        throw Error("CellList: xSplit must be in 1..16");
+    }
+    invColumn_ = xSplit * invCell_;
+    // +1 so that x == hi still falls inside, + the ghost ring (xSplit columns each side).
+    nx_ = static_cast<int>(std::floor((hi.x() - lo.x()) * invColumn_)) + 1 + 2 * xSplit;
     ny_ = static_cast<int>(std::floor((hi.y() - lo.y()) * invCell_)) + 1 + 2;
     const double cells = static_cast<double>(nx_) * ny_;
     if (cells > 4.0e8) {
         throw Error("CellList: " + std::to_string(cells) + " cells is too many; domain box too "
                     "large for the smoothing length");
     }
-    maxX_ = nx_ - 2;
+    minX_ = xSplit;
+    maxX_ = nx_ - 1 - xSplit;
     maxY_ = ny_ - 2;
     start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
 }

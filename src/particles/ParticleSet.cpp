@@ -142,4 +142,38 @@ void ParticleSet::checkConsistent(const std::string& where) const {
     check(mirror.size(), "mirror");
 }
 
+void PairArrays::pack(const ParticleSet& ps) {
+    const std::size_t n = ps.size();
+    for (auto* v : {&x, &y, &ux, &uy, &rho, &p, &vol, &volFluid}) {
+        v->resize(n + padding);
+        std::fill(v->begin() + static_cast<std::ptrdiff_t>(n), v->end(), 0.0);
+    }
+    const auto sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (sn > 20000)
+    for (std::ptrdiff_t i = 0; i < sn; ++i) {
+        x[i] = ps.position[i].x();
+        y[i] = ps.position[i].y();
+        ux[i] = ps.velocity[i].x();
+        uy[i] = ps.velocity[i].y();
+        rho[i] = ps.rho[i];
+        p[i] = ps.p[i];
+        vol[i] = ps.mass[i] / ps.rho[i];
+        volFluid[i] = ps.kind[i] == ParticleKind::wall ? 0.0 : vol[i];
+    }
+}
+
+void PairArrays::repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which) {
+    const auto sn = static_cast<std::ptrdiff_t>(which.size());
+#pragma omp parallel for schedule(static) if (sn > 20000)
+    for (std::ptrdiff_t w = 0; w < sn; ++w) {
+        const std::uint32_t i = which[w];
+        ux[i] = ps.velocity[i].x();
+        uy[i] = ps.velocity[i].y();
+        rho[i] = ps.rho[i];
+        p[i] = ps.p[i];
+        vol[i] = ps.mass[i] / ps.rho[i];
+        volFluid[i] = ps.kind[i] == ParticleKind::wall ? 0.0 : vol[i];
+    }
+}
+
 } // namespace wcsph

@@ -69,4 +69,28 @@ private:
     std::vector<ParticleKind> scratchKind_;
 };
 
+/// Flat copies of the particle state for the pair loops: one contiguous array per component
+/// (x and y apart), plus the volume V = m / rho, so that a loop over a contiguous neighbour
+/// range loads whole vectors of each quantity and the compiler vectorises it. Refreshed with
+/// pack() before each force evaluation (and again after the walls are updated); its
+/// buffers are reused, so packing allocates nothing once they have grown.
+/// Each array holds padding = 8 values past the last particle (zero: finite, with zero
+/// volume), so that a vector loop may load whole vectors past the end of a range; the loop
+/// masks those lanes.
+struct PairArrays {
+    static constexpr std::size_t padding = 8;
+    std::vector<double> x, y;      ///< position [m]
+    std::vector<double> ux, uy;    ///< velocity [m/s]
+    std::vector<double> rho, p;    ///< density [kg/m3], pressure [Pa]
+    std::vector<double> vol;       ///< m / rho [m2]
+    std::vector<double> volFluid;  ///< m / rho, 0 for wall particles (wall interpolation)
+
+    std::size_t size() const { return x.empty() ? 0 : x.size() - padding; }
+    /// Copy every particle of 'ps' (parallel over particles).
+    void pack(const ParticleSet& ps);
+    /// Copy u, rho, p and the volumes of the listed particles only (after a wall update).
+    void repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which);
+    std::size_t bytes() const { return 8 * x.capacity() * sizeof(double); }
+};
+
 } // namespace wcsph
