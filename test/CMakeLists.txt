@@ -7,7 +7,9 @@ function(wcsph_add_unit_test name)
     add_executable(${name} ${T_UNPARSED_ARGUMENTS})
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE WCSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    # ctest -j2 runs two tests at once on 2 cores: idle OpenMP threads must sleep, not spin.
+    gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=passive
+                         DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(GLOB unitDirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
