@@ -120,8 +120,13 @@ scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 times = {"old": {}, "new": {}}
 for path in sorted(glob.glob(os.path.join(out, "*.json"))):
     side = os.path.basename(path).split("-", 1)[0]
-    with open(path) as f:
-        data = json.load(f)
+    # A program whose benchmarks are all filtered out (--benchmark_filter) leaves an empty
+    # file: skip it.
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError):
+        continue
     for b in data.get("benchmarks", []):
         if b.get("run_type", "iteration") != "iteration" or b.get("error_occurred"):
             continue
