@@ -1,5 +1,6 @@
 #include "boundaries/ChannelGeometry.hpp"
 #include "boundaries/walls/GhostWalls.hpp"
+#include "particles/CellList.hpp"
 #include "sph/schemes/WcsphScheme.hpp"
 
 #include <gtest/gtest.h>
@@ -108,4 +109,108 @@ TEST(WcsphScheme, CoarseHydrostaticTankStaysAtRest) {
     EXPECT_LT(rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << rms;
     pBottom /= nBottom;
     EXPECT_NEAR(pBottom / (1000 * 9.81 * t.depth), 1.0, 0.05);
+}
+
+// ---- pair terms on two hand-placed particles ----
+
+TEST(Physics, LinearEquationOfState) {
+    const sph::EosParams e{1000, 12};
+    EXPECT_DOUBLE_EQ(sph::pressure(1000, e), 0.0);
+    EXPECT_DOUBLE_EQ(sph::pressure(1001, e), 144.0);
+    EXPECT_DOUBLE_EQ(sph::pressure(999, e), -144.0);
+    EXPECT_NEAR(sph::density(sph::pressure(1003.25, e), e), 1003.25, 1e-12);
+}
+
+TEST(Physics, PairForcesAreAntisymmetric) {
+    const kernels::RenormalisedGaussian K(0.0013);
+    const Vector2 xi(0.001, 0.002), xj(0.0021, 0.0013);
+    const Vector2 ui(0.3, -0.1), uj(-0.2, 0.05);
+    const double mi = 1.1e-3, mj = 0.9e-3, rhoI = 1002, rhoJ = 998, pI = 200, pJ = -200;
+    auto force = [&](const Vector2& xa, const Vector2& xb, const Vector2& ua, const Vector2& ub,
+                     double ma, double mb, double ra, double rb, double pa, double pb) {
+        const Vector2 r = xa - xb;
+        const double r2 = r.squaredNorm();
+        const Vector2 gradW = r * K.F(r2);
+        const double eta2 = 0.01 * K.h() * K.h();
+        // m_a * (pressure + viscous acceleration) with Vb = mb / rb.
+        const Vector2 aP = sph::pressureTerm(pa, pb, gradW, mb / rb) / ra;
+        const Vector2 aV = sph::viscousPi(ua - ub, r, r2, eta2) * (mb / rb) * gradW / ra;
+        return Vector2(ma * (aP + aV));
+    };
+    const Vector2 fij = force(xi, xj, ui, uj, mi, mj, rhoI, rhoJ, pI, pJ);
+    const Vector2 fji = force(xj, xi, uj, ui, mj, mi, rhoJ, rhoI, pJ, pI);
+    EXPECT_GT(fij.norm(), 0);
+    EXPECT_NEAR((fij + fji).norm(), 0.0, 1e-15 * fij.norm());
+}
+
+TEST(Physics, ContinuityAndDiffusionSigns) {
+    const kernels::RenormalisedGaussian K(0.0013);
+    const Vector2 rIJ(-0.001, 0); // j to the right of i
+    const double r2 = rIJ.squaredNorm();
+    const Vector2 gradW = rIJ * K.F(r2);
+    // i moving towards j: density of i grows.
+    EXPECT_GT(sph::continuityTerm(Vector2(0.1, 0), gradW, 1e-6), 0);
+    // Diffusion moves density from the denser particle to the lighter one.
+    sph::PairParams pp;
+    pp.eta2 = 0.01 * K.h() * K.h();
+    pp.diffCoeff = 2 * 0.1 * K.h() * 10;
+    pp.hydroCoeff = 1000 / 100.0;
+    pp.hydrostaticDiffusion = false;
+    EXPECT_GT(sph::diffusionTerm(1000, 1001, rIJ, r2, K.F(r2), 1e-6, pp), 0);
+    EXPECT_LT(sph::diffusionTerm(1001, 1000, rIJ, r2, K.F(r2), 1e-6, pp), 0);
+    // Fourtakas form: a hydrostatic density difference diffuses nothing.
+    pp.hydrostaticDiffusion = true;
+    const Vector2 rV(0, 0.001); // i above j
+    const double rhoJ = 1000, rhoI = rhoJ - pp.hydroCoeff * 9.81 * 0.001; // hydrostatic
+    const double F = K.F(rV.squaredNorm());
+    const double withCorrection = sph::diffusionTerm(rhoI, rhoJ, rV, rV.squaredNorm(), F, 1e-6, pp);
+    pp.hydrostaticDiffusion = false;
+    const double without = sph::diffusionTerm(rhoI, rhoJ, rV, rV.squaredNorm(), F, 1e-6, pp);
+    EXPECT_GT(std::abs(without), 0);
+    EXPECT_LT(std::abs(withCorrection), 1e-9 * std::abs(without));
+}
+
+// Free-slip ghost: a fluid layer moving along the bed gives its ghosts the same tangential
+// velocity and the opposite normal one, and the hydrostatic pressure below the bed.
+TEST(GhostWalls, FreeSlipMirrorsNormalVelocityAndCarriesHydrostatics) {
+    boundaries::TankSpec t;
+    t.dx = 0.005;
+    t.length = 0.2;
+    t.depth = 0.05;
+    t.fluid.c0 = 10;
+    ParticleSet ps = boundaries::generateTank(t);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) {
+            ps.velocity[i] = Vector2(0.2, -0.05);
+        }
+    }
+    const boundaries::Box box = boundaries::tankDomain(t);
+    const kernels::RenormalisedGaussian K(4.0 / 3.0 * t.dx);
+    CellList cells(box.min, box.max, K.support());
+    cells.build(ps.position);
+    ps.permute(cells.order());
+    std::vector<std::uint32_t> walls;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::wall) {
+            walls.push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    boundaries::WallParams wp;
+    wp.c0 = 10;
+    boundaries::updateGhostWalls(ps, cells, K, wp, walls);
+    int checked = 0;
+    for (std::uint32_t k : walls) {
+        const Vector2 x = ps.position[k];
+        // Bed ghosts in the middle third, away from the side walls.
+        if (x.y() < 0 && x.x() > 0.07 && x.x() < 0.13) {
+            EXPECT_NEAR(ps.velocity[k].x(), 0.2, 1e-9);
+            EXPECT_NEAR(ps.velocity[k].y(), 0.05, 1e-9);
+            const double pExpected = 1000 * 9.81 * (t.depth - x.y());
+            // Within the weak compressibility: the extrapolation uses rho_j = rho0 (1 + 0.5 %)
+            // at c0 = 10 m/s where the generator's profile uses rho0.
+            EXPECT_NEAR(ps.p[k] / pExpected, 1.0, 3e-3) << "ghost at " << x.transpose();
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 20);
 }
