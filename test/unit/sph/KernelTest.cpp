@@ -311,3 +311,28 @@ TYPED_TEST(KernelTest, NeighbourCountWithinSupportOnTheLattice) {
 }
 
 } // namespace
+
+// The hot path's own exp (for x <= 0) against std::exp, and the branch-free in-support
+// forms WIn/FIn against W/F.
+TEST(KernelFast, ExpNonPositiveMatchesStdExp) {
+    double worst = 0;
+    for (int i = 0; i <= 20000; ++i) {
+        const double x = -9.5 * i / 20000.0;
+        const double e = std::exp(x);
+        worst = std::max(worst, std::abs(wcsph::kernels::expNonPositive(x) - e) / e);
+    }
+    EXPECT_LT(worst, 4e-16) << "largest relative error " << worst;
+}
+
+TEST(KernelFast, InSupportFormsMatch) {
+    const RenormalisedGaussian g(0.0013);
+    const wcsph::kernels::WendlandC2 w(0.002);
+    for (int i = 1; i < 1000; ++i) {
+        const double r2g = g.support2() * i / 1000.0 * (1 - 1e-9);
+        EXPECT_NEAR(g.WIn(r2g), g.W(r2g), 1e-13 * g.W0());
+        EXPECT_NEAR(g.FIn(r2g), g.F(r2g), 1e-13 * std::abs(g.F(1e-12)));
+        const double r2w = w.support2() * i / 1000.0 * (1 - 1e-9);
+        EXPECT_NEAR(w.WIn(r2w), w.W(r2w), 1e-13 * w.W0());
+        EXPECT_NEAR(w.FIn(r2w), w.F(r2w), 1e-13 * std::abs(w.F(1e-12)));
+    }
+}
