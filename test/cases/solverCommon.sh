@@ -8,6 +8,11 @@ fail() {
     exit 1
 }
 
+# ctest runs two tests at once on 2 cores: OpenMP threads that spin while they wait make
+# the solver 10-20 times slower when the cores are shared (measured: fullJump at dx 4 mm,
+# 2.6 s active against 0.15 s passive). Let waiting threads sleep.
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
+
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 project="$(cd "$here/../.." && pwd)"
 brokenBase="$project/test/broken/base"

@@ -2,7 +2,8 @@
 # Build the libFuzzer targets with clang in a separate build folder and run each one for a
 # bounded time on a copy of its seed corpus.
 #   test/fuzz/runFuzzers.sh [SECONDS]     (default 60 per target)
-# Environment: WCSPH_FUZZ_BUILD (default <project>/build-fuzz).
+# Environment: WCSPH_FUZZ_BUILD (default <project>/build-fuzzers: not build-fuzz, which is
+# './Allwmake -fuzz's build of the whole project from another source folder).
 # Exit status: 0 when no target found a crash, a leak, a timeout or an out-of-memory.
 # Findings are left in <build>/artifacts/<name>/ (crash-*, leak-*, timeout-*, oom-*); turn each
 # into a regression test before fixing it.
@@ -10,7 +11,7 @@ set -euo pipefail
 
 seconds=${1:-60}
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=${WCSPH_FUZZ_BUILD:-$root/build-fuzz}
+build=${WCSPH_FUZZ_BUILD:-$root/build-fuzzers}
 
 mkdir -p "$build"
 CXX=clang++ cmake -S "$root/test/fuzz" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -31,6 +32,10 @@ for exe in "$build"/*Fuzz; do
     mkdir -p "$work" "$artifacts"
     if [ -d "$seeds" ]; then
         cp "$seeds"/* "$work"/
+    fi
+    # The inputs that once crashed a target (test/fuzz/regressions/<name>/) seed it too.
+    if [ -d "$root/test/fuzz/regressions/$name" ]; then
+        cp "$root/test/fuzz/regressions/$name"/* "$work"/
     fi
     echo "== $name: fuzzing for ${seconds}s (corpus $work)"
     if ! "$exe" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \

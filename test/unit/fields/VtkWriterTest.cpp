@@ -50,7 +50,9 @@ struct Vtp {
         EXPECT_EQ(bytes % sizeof(T), 0u) << name;
         EXPECT_LE(a.offset + 8 + bytes, appended.size()) << name;
         std::vector<T> v(bytes / sizeof(T));
-        std::memcpy(v.data(), appended.data() + a.offset + 8, bytes);
+        if (bytes > 0) { // an empty array has no data(): memcpy(nullptr, ...) is UB (UBSan)
+            std::memcpy(v.data(), appended.data() + a.offset + 8, bytes);
+        }
         return v;
     }
 };
