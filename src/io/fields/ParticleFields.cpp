@@ -113,6 +113,10 @@ class FieldReader {
 public:
     FieldReader(const std::filesystem::path& file, FieldClass cls, bool wantLines)
         : fileName_(file.string()), cls_(cls), wantLines_(wantLines) {
+        std::error_code ec;
+        if (std::filesystem::is_directory(file, ec)) {
+            throw InputError(fileName_, 0, "", "is a directory, expected a field file");
+        }
         std::ifstream is(file, std::ios::binary);
         if (!is) {
             throw InputError(fileName_, 0, "", "cannot open file");

@@ -126,8 +126,10 @@ void parseChannel(const Dictionary& d, GenerateInput& in) {
         (nx + c.inflowLayers + c.outflowLayers + 2.0 * c.nWallLayers) *
         (c.nWallLayers + hMax / c.dx);
     if (estimate > maxParticles) {
-        throw d.error("dx", "dx = " + str(c.dx) + " gives about " + str(estimate) +
-                                " particles, more than the limit " + str(maxParticles));
+        throw d.error("dx", "dx = " + str(c.dx) + " over a length of " + str(in.lengthGiven) +
+                                " m and a depth of " + str(hMax) + " m gives about " +
+                                str(estimate) + " particles, more than the limit " +
+                                str(maxParticles) + " (check dx and length)");
     }
 
     in.waveSpeed = boundaries::channelWaveSpeed(c.upstream, c.downstream, g);
@@ -181,8 +183,10 @@ void parseTank(const Dictionary& d, GenerateInput& in) {
     const double estimate =
         (nx + 2.0 * t.nWallLayers) * (t.nWallLayers + t.wallHeight / t.dx);
     if (estimate > maxParticles) {
-        throw d.error("dx", "dx = " + str(t.dx) + " gives about " + str(estimate) +
-                                " particles, more than the limit " + str(maxParticles));
+        throw d.error("dx", "dx = " + str(t.dx) + " over a length of " + str(in.lengthGiven) +
+                                " m and walls " + str(t.wallHeight) + " m high gives about " +
+                                str(estimate) + " particles, more than the limit " +
+                                str(maxParticles) + " (check dx and length)");
     }
     in.waveSpeed = boundaries::tankWaveSpeed(t.depth, t.column, -in.g.y());
 }
