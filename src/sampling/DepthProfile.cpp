@@ -103,12 +103,30 @@ std::optional<Scalar> lastAbove(const DepthProfile& profile, Scalar level) {
 std::vector<Crest> findCrests(const DepthProfile& profile, Scalar from, Scalar to,
                               Scalar prominence) {
     std::vector<Crest> crests;
+    // Vertex of the parabola through the probes i-1, i, i+1 (equal spacing assumed by the
+    // probe positions; falls back to the probe itself at the ends or on a flat top).
+    const auto refine = [&](std::size_t i) {
+        Crest c{profile.x[i], profile.h[i]};
+        if (i == 0 || i + 1 >= profile.size()) {
+            return c;
+        }
+        const Scalar hm = profile.h[i - 1], h0 = profile.h[i], hp = profile.h[i + 1];
+        const Scalar curv = hm - 2 * h0 + hp;
+        if (!(curv < 0)) {
+            return c;
+        }
+        const Scalar s = 0.5 * (hm - hp) / curv; // in (-0.5, 0.5] for a local maximum
+        const Scalar spacing = 0.5 * (profile.x[i + 1] - profile.x[i - 1]);
+        c.x = profile.x[i] + s * spacing;
+        c.h = h0 - 0.25 * (hm - hp) * s;
+        return c;
+    };
     // Start by seeking a trough, so that a range that begins on a falling limb does not
     // count its first point as a crest: a crest needs a rise and a fall of 'prominence'.
     bool seekingCrest = false;
     bool started = false;
-    Crest best;        // running maximum while seeking a crest
-    Scalar trough = 0; // running minimum while seeking the rise after a crest
+    std::size_t best = 0; // probe of the running maximum while seeking a crest
+    Scalar trough = 0;    // running minimum while seeking the rise after a crest
     for (std::size_t i = 0; i < profile.size(); ++i) {
         const Scalar x = profile.x[i], h = profile.h[i];
         if (x < from || x > to) {
@@ -120,10 +138,10 @@ std::vector<Crest> findCrests(const DepthProfile& profile, Scalar from, Scalar t
             continue;
         }
         if (seekingCrest) {
-            if (h > best.h) {
-                best = {x, h};
-            } else if (best.h - h >= prominence) {
-                crests.push_back(best);
+            if (h > profile.h[best]) {
+                best = i;
+            } else if (profile.h[best] - h >= prominence) {
+                crests.push_back(refine(best));
                 seekingCrest = false;
                 trough = h;
             }
@@ -132,7 +150,7 @@ std::vector<Crest> findCrests(const DepthProfile& profile, Scalar from, Scalar t
                 trough = h;
             } else if (h - trough >= prominence) {
                 seekingCrest = true;
-                best = {x, h};
+                best = i;
             }
         }
     }

@@ -52,6 +52,9 @@ std::optional<Scalar> lastAbove(const DepthProfile& profile, Scalar level);
 /// depth has risen by 'prominence' from the trough before it (or from the depth at 'from')
 /// and then fallen 'prominence' below it. Robust to noise smaller than the prominence; a
 /// range that starts on a falling limb does not report its first point as a crest.
+/// The crest is placed at the vertex of the parabola through the highest probe and its two
+/// neighbours, so that its position is not quantised to the probe spacing (a crest moving by
+/// less than one spacing would otherwise jump between probes and bias a drift fit).
 std::vector<Crest> findCrests(const DepthProfile& profile, Scalar from, Scalar to,
                               Scalar prominence);
 

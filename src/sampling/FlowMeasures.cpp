@@ -3,19 +3,31 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace wcsph::sampling {
 
 Scalar sectionDischarge(const ParticleSet& ps, Scalar x, Scalar width) {
-    const Scalar lo = x - 0.5 * width, hi = x + 0.5 * width;
+    const Scalar half = 0.5 * width, k = 2 * std::numbers::pi / width;
     Scalar flux = 0;
     for (std::size_t j = 0; j < ps.size(); ++j) {
-        const Scalar xj = ps.position[j].x();
-        if (ps.kind[j] != ParticleKind::wall && xj >= lo && xj < hi) {
-            flux += ps.velocity[j].x() * ps.mass[j] / ps.rho[j];
+        const Scalar s = ps.position[j].x() - x;
+        if (ps.kind[j] != ParticleKind::wall && std::abs(s) < half) {
+            flux += ps.velocity[j].x() * ps.mass[j] / ps.rho[j] * (1 + std::cos(k * s));
         }
     }
     return flux / width;
+}
+
+Scalar rangeDischarge(const ParticleSet& ps, Scalar from, Scalar to) {
+    Scalar flux = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        const Scalar xj = ps.position[j].x();
+        if (ps.kind[j] != ParticleKind::wall && xj >= from && xj < to) {
+            flux += ps.velocity[j].x() * ps.mass[j] / ps.rho[j];
+        }
+    }
+    return flux / (to - from);
 }
 
 Scalar bandVolume(const ParticleSet& ps, Scalar from, Scalar to) {

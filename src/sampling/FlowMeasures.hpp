@@ -8,12 +8,20 @@
 
 namespace wcsph::sampling {
 
-/// Discharge per unit width [m2/s] through the band [x - width/2, x + width/2):
-/// q = SUM u_j V_j / width over the fluid, inlet and outlet particles in the band, with
-/// V_j = m_j / rho_j. For a lattice flow of depth h and velocity U, and a width that is a
-/// whole number of spacings, this is h U exactly: the band holds width/dx columns of
-/// h/dx particles of volume dx^2.
+/// Discharge per unit width [m2/s] at the section x, as a Hann-weighted band average:
+/// q = SUM u_j V_j w(x_j - x) over the fluid, inlet and outlet particles, with
+/// V_j = m_j / rho_j and w(s) = (1 + cos(2 pi s / width)) / width for |s| < width/2
+/// (integral 1). For a lattice flow of depth h and velocity U this is h U exactly at any x
+/// when the width is a whole number (>= 2) of spacings. Unlike a box band, whose sum jumps by
+/// u V / width each time a particle enters or leaves it (3 % of q for a 5 dx band at
+/// h2 = 6 dx: the outflow-section values were quantised in those steps), a particle enters
+/// the weighted sum with zero weight, so a disordered flow gives a smooth, unbiased series.
 Scalar sectionDischarge(const ParticleSet& ps, Scalar x, Scalar width);
+
+/// Discharge per unit width [m2/s] averaged over the range [from, to) (box weight):
+/// SUM u_j V_j / (to - from); for a long range, the particles entering and leaving it are
+/// a small share.
+Scalar rangeDischarge(const ParticleSet& ps, Scalar from, Scalar to);
 
 /// Volume per unit width [m2] of the non-wall particles with from <= x < to.
 Scalar bandVolume(const ParticleSet& ps, Scalar from, Scalar to);

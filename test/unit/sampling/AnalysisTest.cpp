@@ -71,7 +71,32 @@ TEST(FlowMeasures, dischargeOfAUniformLatticeFlowIsHU) {
         EXPECT_NEAR(sectionDischarge(ps, x, 0.01), h1 * U1, 1e-12 * h1 * U1) << x;
     }
     EXPECT_NEAR(sectionDischarge(ps, 0.1, 0.1), h1 * U1, 1e-12);
+    EXPECT_NEAR(rangeDischarge(ps, 0.05, 0.15), h1 * U1, 1e-12);
     EXPECT_NEAR(bandVolume(ps, 0.05, 0.15), 0.1 * h1, 1e-15);
+}
+
+TEST(FlowMeasures, sectionDischargeIsContinuousAsAParticleCrossesTheBandEdge) {
+    // A box band would jump by u V / width (here 3.6 % of q) when a particle enters it; the
+    // weighted section sees the particle come in with zero weight.
+    const Scalar dx = 0.002, h1 = 0.01, U1 = 0.36, width = 0.01, x0 = 0.1;
+    ParticleSet ps = test::latticeColumn(0, 0.2, dx, h1, U1);
+    std::size_t moving = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        if (ps.kind[j] == ParticleKind::fluid) {
+            moving = j;
+            break;
+        }
+    }
+    const Scalar jump = U1 * ps.mass[moving] / ps.rho[moving] / width;
+    Scalar previous = NaN;
+    for (int k = -10; k <= 10; ++k) {
+        ps.position[moving].x() = x0 - 0.5 * width + 1e-5 * k; // across the upstream edge
+        const Scalar q = sectionDischarge(ps, x0, width);
+        if (std::isfinite(previous)) {
+            EXPECT_LT(std::abs(q - previous), 1e-3 * jump) << k;
+        }
+        previous = q;
+    }
 }
 
 TEST(FlowMeasures, rmsVelocityBedPressureAndBelowBed) {

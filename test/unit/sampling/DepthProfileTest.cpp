@@ -94,6 +94,24 @@ TEST(DepthProfile, crestsOfANoisyWaveTrain) {
     EXPECT_TRUE(findCrests(rise, 0, 1, 1e-4).empty());
 }
 
+TEST(DepthProfile, crestPositionIsNotQuantisedToTheProbeSpacing) {
+    // One crest of a smooth wave moved by a quarter of the 2 mm probe spacing at a time:
+    // the found crest follows it to a small fraction of the spacing, not in 2 mm steps.
+    const Scalar spacing = 0.002, lambda = 0.08;
+    for (int k = 0; k < 8; ++k) {
+        const Scalar xc = 0.5 + 0.25 * spacing * k;
+        DepthProfile p;
+        p.x = probePositions(0.4, 0.6, spacing);
+        for (Scalar x : p.x) {
+            p.h.push_back(0.012 + 1e-3 * std::cos(2 * M_PI * (x - xc) / lambda));
+        }
+        const auto crests = findCrests(p, 0.45, 0.56, 5e-4); // the next crest is at 0.58+
+        ASSERT_EQ(crests.size(), 1u) << "k = " << k;
+        EXPECT_NEAR(crests[0].x, xc, 0.02 * spacing) << "k = " << k;
+        EXPECT_NEAR(crests[0].h, 0.013, 2e-6) << "k = " << k;
+    }
+}
+
 TEST(DepthProfile, meanProfile) {
     const DepthProfile a = make(0, 1, 0.1, [](Scalar) { return 0.01; });
     const DepthProfile b = make(0, 1, 0.1, [](Scalar) { return 0.03; });

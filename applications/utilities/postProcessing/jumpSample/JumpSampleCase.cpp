@@ -509,7 +509,7 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
         if (s.type == ReportType::jump) {
             a.qIn = sampling::sectionDischarge(ps, s.inflowSection, s.sectionWidth);
             const auto& up = s.jump.upstream;
-            a.qUpstream = sampling::sectionDischarge(ps, 0.5 * (up.from + up.to), up.to - up.from);
+            a.qUpstream = sampling::rangeDischarge(ps, up.from, up.to);
             a.qOut = sampling::sectionDischarge(ps, s.outflowSection, s.sectionWidth);
         } else if (s.type == ReportType::tank) {
             a.tank = sampling::measureTank(ps, s.tank);
@@ -536,6 +536,15 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
                         (s.jump.undular ? "first crest" : "first rise to h1 + (h2 - h1)/2") +
                         "), nan where none\n# Time  x_toe [m]\n",
                     values, toe);
+        std::ostringstream os;
+        os << "# Discharge per unit width [m2/s] at every write time: Hann-weighted sum of\n"
+              "# u V at the inflow and outflow sections, box mean over the upstream range\n"
+              "# Time  qInflow  qUpstream  qOutflow\n";
+        for (const Sampled& a : samples) {
+            os << fmt(a.t) << " " << fmt(a.qIn) << " " << fmt(a.qUpstream) << " "
+               << fmt(a.qOut) << "\n";
+        }
+        out.add(result.outputDir / "discharge.dat", os.str());
         levels = {{"h1", s.jump.h1}, {"h2 Belanger", s.jump.h2}};
     } else if (s.type == ReportType::damBreak) {
         std::vector<Scalar> front;
