@@ -5,9 +5,15 @@
 ///
 ///   stepDriver channel N STEPS [THREADS]  still-water channel of StillChannel.hpp, N fluid
 ///                                          particles; prints throughput, peak RSS, state hash
-///   stepDriver tank DX TIME [THREADS]      closed hydrostatic tank (L = 0.4 m, H = 0.2 m),
+///   stepDriver tank DX TIME [THREADS [single]]
+///                                          closed hydrostatic tank (L = 0.4 m, H = 0.2 m),
 ///                                          run to TIME s; prints rms |u|/sqrt(gH), the bed
-///                                          pressure / rho0 g H and the state hash
+///                                          pressure / rho0 g H, the mass-weighted mean
+///                                          rho - rho0 (also every TIME/10 s) and the state
+///                                          hash; 'single' runs with fieldPrecision single
+///                                          (U, rho, p stored as float). Every TIME/10 s it
+///                                          also prints the share of fluid particles whose
+///                                          rho did not change in that step
 /// Not one of the *Bench programs: run.sh and compare.sh do not run it.
 
 #include "StillChannel.hpp"
@@ -15,6 +21,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -23,6 +30,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -53,7 +61,7 @@ double peakRssMiB() {
 
 int usage() {
     std::cerr << "usage: stepDriver channel N STEPS [THREADS]\n"
-                 "       stepDriver tank DX TIME [THREADS]\n";
+                 "       stepDriver tank DX TIME [THREADS [single|double]]\n";
     return 2;
 }
 
@@ -92,7 +100,40 @@ int runChannel(std::int64_t n, int steps) {
     return 0;
 }
 
-int runTank(double dx, double endTime) {
+/// rms |u| / sqrt(gH), bed pressure / (rho0 g H), surface y + dx/2 - H, mass-weighted mean
+/// rho - rho0 [kg/m3] of the fluid.
+struct TankFigures {
+    double rms = 0, bed = 0, surface = 0, drho = 0;
+    std::size_t n = 0;
+};
+
+TankFigures tankFigures(const ParticleSet& ps, double dx, double depth) {
+    double sum2 = 0, pBed = 0, yTop = 0, mRho = 0, m = 0;
+    std::size_t n = 0, nBed = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != ParticleKind::fluid) {
+            continue;
+        }
+        sum2 += ps.velocity[i].squaredNorm();
+        ++n;
+        yTop = std::max(yTop, ps.position[i].y());
+        mRho += ps.mass[i] * (ps.rho[i] - 1000);
+        m += ps.mass[i];
+        if (ps.position[i].y() < dx) {
+            pBed += ps.p[i] + 1000 * 9.81 * ps.position[i].y();
+            ++nBed;
+        }
+    }
+    TankFigures f;
+    f.rms = std::sqrt(sum2 / n) / std::sqrt(9.81 * depth);
+    f.bed = pBed / nBed / (1000 * 9.81 * depth);
+    f.surface = yTop + 0.5 * dx - depth;
+    f.drho = mRho / m;
+    f.n = n;
+    return f;
+}
+
+int runTank(double dx, double endTime, bool single) {
     boundaries::TankSpec t;
     t.dx = dx;
     t.length = 0.4;
@@ -107,37 +148,47 @@ int runTank(double dx, double endTime) {
     p.lo = box.min;
     p.hi = box.max;
     p.minDeltaT = 1e-6 * p.cfl * p.h / p.eos.c0;
+    p.singleFields = single;
     sph::WcsphScheme scheme(p, ps);
     double time = 0;
     long steps = 0;
     const auto t0 = std::chrono::steady_clock::now();
+    double nextReport = 0;
+    std::vector<Scalar> rhoBefore;
     while (time < endTime) {
+        const bool report = time >= nextReport;
         const double dt = scheme.stableDeltaT(time);
+        if (report) {
+            rhoBefore = ps.rho; // after the sort of stableDeltaT: step() keeps the order
+        }
         scheme.step(dt);
+        if (report) {
+            // Fluid particles whose density did not change at all in this step: with float
+            // storage a change below half an ulp (3e-5 kg/m3 near 1000) is rounded away.
+            std::size_t same = 0, nf = 0;
+            for (std::size_t i = 0; i < ps.size(); ++i) {
+                if (ps.kind[i] == ParticleKind::fluid) {
+                    same += ps.rho[i] == rhoBefore[i];
+                    ++nf;
+                }
+            }
+            const TankFigures f = tankFigures(ps, dx, t.depth);
+            std::printf("t %.4f  rms|u|/sqrt(gH) %.6e  bed p/(rho0 g H) %.8f  "
+                        "mean(rho-rho0) %.6e kg/m3  rho unchanged in the step %.1f %%\n",
+                        time + dt, f.rms, f.bed, f.drho, 100.0 * same / nf);
+            nextReport += 0.1 * endTime;
+        }
         time += dt;
         ++steps;
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    double sum2 = 0, pBed = 0, yTop = 0;
-    std::size_t n = 0, nBed = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] != ParticleKind::fluid) {
-            continue;
-        }
-        sum2 += ps.velocity[i].squaredNorm();
-        ++n;
-        yTop = std::max(yTop, ps.position[i].y());
-        if (ps.position[i].y() < dx) {
-            pBed += ps.p[i] + 1000 * 9.81 * ps.position[i].y();
-            ++nBed;
-        }
-    }
-    std::printf("tank dx %g, t %.4f s, %ld steps, %zu fluid, wall %.2f s\n", dx, time, steps, n,
-                wall);
-    std::printf("rms|u|/sqrt(gH) %.6e  bed p/(rho0 g H) %.8f  top+dx/2-H %.6e m\n",
-                std::sqrt(sum2 / n) / std::sqrt(9.81 * t.depth),
-                pBed / nBed / (1000 * 9.81 * t.depth), yTop + 0.5 * dx - t.depth);
+    const TankFigures f = tankFigures(ps, dx, t.depth);
+    std::printf("tank dx %g, t %.4f s, %ld steps, %zu fluid, fields %s, wall %.2f s\n", dx, time,
+                steps, f.n, single ? "single" : "double", wall);
+    std::printf("rms|u|/sqrt(gH) %.6e  bed p/(rho0 g H) %.8f  top+dx/2-H %.6e m  "
+                "mean(rho-rho0) %.6e kg/m3\n",
+                f.rms, f.bed, f.surface, f.drho);
     std::printf("state hash %016llx\n", static_cast<unsigned long long>(stateHash(ps)));
     return 0;
 }
@@ -156,7 +207,11 @@ int main(int argc, char** argv) {
             return runChannel(std::atoll(argv[2]), std::atoi(argv[3]));
         }
         if (std::strcmp(argv[1], "tank") == 0) {
-            return runTank(std::atof(argv[2]), std::atof(argv[3]));
+            const bool single = argc > 5 && std::strcmp(argv[5], "single") == 0;
+            if (argc > 5 && !single && std::strcmp(argv[5], "double") != 0) {
+                return usage();
+            }
+            return runTank(std::atof(argv[2]), std::atof(argv[3]), single);
         }
     } catch (const std::exception& e) {
         std::cerr << "stepDriver: " << e.what() << "\n";

@@ -48,7 +48,8 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     const auto particles = io::Dictionary::read(caseDir / "constant" / "particleProperties");
     const auto schemes = io::Dictionary::read(caseDir / "system" / "sphSchemes");
     schemes.checkKeys({"kernel", "hByDx", "cfl", "viscosity", "densityDiffusion", "walls",
-                       "densityBand", "skin", "writeVTK", "wallCheckInterval"});
+                       "densityBand", "skin", "writeVTK", "wallCheckInterval",
+                       "fieldPrecision"});
 
     sph::SchemeParams& p = s.scheme;
     const std::string kernel = schemes.getChoiceOrDefault(
@@ -128,6 +129,9 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
         throw schemes.error("skin", "must be between 0 and 1 (fraction of h)");
     }
     p.wallCheckInterval = schemes.getOrDefault<int>("wallCheckInterval", 50);
+    // Storage precision of velocity, rho and p (positions are always double).
+    p.singleFields =
+        schemes.getChoiceOrDefault("fieldPrecision", {"double", "single"}, "double") == "single";
     s.writeVTK = schemes.getOrDefault<bool>("writeVTK", false);
 
     const io::Dictionary& domain = particles.subDict("domain");

@@ -104,6 +104,7 @@ int run(Args& args) {
                                                                      : "molteniColagrossi")
               << " (delta = " << sp.delta << "), walls "
               << (sp.slip == boundaries::WallSlip::freeSlip ? "free slip" : "no slip")
+              << (sp.singleFields ? ", fields U rho p in single precision" : "")
               << ", threads " << omp_get_max_threads() << "\n";
     if (open.params().inflow.active) {
         std::cout << "    inflow buffer: U1 = " << open.params().inflow.velocity

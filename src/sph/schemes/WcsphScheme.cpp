@@ -46,6 +46,33 @@ std::string describe(const ParticleSet& ps, std::size_t i) {
 
 namespace simd = kernels::simd;
 
+/// v rounded to the nearest float (fieldPrecision single).
+inline double toFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
+
+/// Round velocity, rho and p of particles [0, n) to float (fieldPrecision single): one pass
+/// over the arrays per stage, outside the pair loops.
+void roundFields(ParticleSet& ps) {
+    const auto n = static_cast<std::ptrdiff_t>(ps.size());
+    Vector2* u = ps.velocity.data();
+    Scalar* rho = ps.rho.data();
+    Scalar* p = ps.p.data();
+#pragma omp parallel for schedule(static) if (n > 2048)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        u[i] = Vector2(toFloat(u[i].x()), toFloat(u[i].y()));
+        rho[i] = toFloat(rho[i]);
+        p[i] = toFloat(p[i]);
+    }
+}
+
+/// The same for the listed particles only (the walls, after their update).
+void roundFields(ParticleSet& ps, const std::vector<std::uint32_t>& which) {
+    for (const std::uint32_t k : which) {
+        ps.velocity[k] = Vector2(toFloat(ps.velocity[k].x()), toFloat(ps.velocity[k].y()));
+        ps.rho[k] = toFloat(ps.rho[k]);
+        ps.p[k] = toFloat(ps.p[k]);
+    }
+}
+
 /// Constants of the force loop, per run.
 struct ForceConsts {
     double s2 = 0;        ///< support^2 (the kernel's, with its widening)
@@ -349,6 +376,9 @@ public:
             ps_.velocity[i] = u0_[i] + half * acc_[i];
             ps_.position[i] = x0_[i] + half * u0_[i];
         }
+        if (params.singleFields) {
+            roundFields(ps_);
+        }
         if (open_) {
             open_->advect(ps_, x0_, half);
         }
@@ -373,6 +403,9 @@ public:
             const Scalar eps = -(drho_[i] / ps_.rho[i]) * dt;
             ps_.rho[i] = rho0_[i] * (2.0 - eps) / (2.0 + eps);
             ps_.p[i] = pressure(ps_.rho[i], eos);
+        }
+        if (params.singleFields) {
+            roundFields(ps_);
         }
         particleSteps += nFluid_;
         if (open_) {
@@ -412,6 +445,11 @@ private:
         if (open_) {
             open_->impose(ps_);
         }
+        // fieldPrecision single: every particle (buffers just imposed, particles the buffers
+        // created or converted, the initial state) is rounded before the walls read it.
+        if (params.singleFields) {
+            roundFields(ps_);
+        }
         // The walls read the fluid and buffer state, the forces read everything: pack all,
         // update the walls from the packed copy, then refresh the walls' entries.
         pairs_.pack(ps_);
@@ -420,6 +458,9 @@ private:
 #pragma omp parallel for schedule(dynamic) if (nw > 4 * wallBlockSize)
         for (std::ptrdiff_t w = 0; w < nw; w += wallBlockSize) {
             loops_.wall(ps_, pairs_, cells_, K_, wp_, wi, w, std::min(nw, w + wallBlockSize));
+        }
+        if (params.singleFields) {
+            roundFields(ps_, wallIndex_);
         }
         pairs_.repack(ps_, wallIndex_);
     }

@@ -43,6 +43,11 @@ struct SchemeParams {
     Scalar skin = 0.1;           ///< Verlet skin of the cells, fraction of h
     Scalar minDeltaT = 0;        ///< a step below this stops the run (time step collapse)
     int wallCheckInterval = 50;  ///< steps between checks for fluid that crossed a wall
+    /// sphSchemes 'fieldPrecision single': velocity, rho and p of every particle are rounded
+    /// to float each time the scheme, the walls or the buffers write them, so the state
+    /// evolves as if those fields were stored in single precision (positions stay double;
+    /// the arithmetic stays double). false (fieldPrecision double): bitwise the plain scheme.
+    bool singleFields = false;
 };
 
 /// Wall-clock seconds spent in each part of the step.

@@ -111,6 +111,84 @@ TEST(WcsphScheme, CoarseHydrostaticTankStaysAtRest) {
     EXPECT_NEAR(pBottom / (1000 * 9.81 * t.depth), 1.0, 0.05);
 }
 
+namespace {
+
+bool isFloat(double v) { return static_cast<double>(static_cast<float>(v)) == v; }
+
+/// A coarse tank with a random velocity field (so every field moves), stepped 'steps' times.
+ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
+    boundaries::TankSpec t;
+    t.dx = 0.005;
+    t.length = 0.1;
+    t.depth = 0.05;
+    t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
+    ParticleSet ps = boundaries::generateTank(t);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> du(-0.01, 0.01);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) {
+            ps.velocity[i] = Vector2(du(rng), du(rng));
+        }
+    }
+    const sph::SchemeParams p =
+        override ? *override : tankParams(t.dx, t.fluid.c0, boundaries::tankDomain(t));
+    sph::WcsphScheme scheme(p, ps);
+    double time = 0;
+    for (int s = 0; s < steps; ++s) {
+        const double dt = scheme.stableDeltaT(time);
+        scheme.step(dt);
+        time += dt;
+    }
+    return ps;
+}
+
+sph::SchemeParams coarseTankParams(bool single) {
+    boundaries::TankSpec t;
+    t.dx = 0.005;
+    t.length = 0.1;
+    t.depth = 0.05;
+    t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
+    sph::SchemeParams p = tankParams(t.dx, t.fluid.c0, boundaries::tankDomain(t));
+    p.singleFields = single;
+    return p;
+}
+
+} // namespace
+
+// fieldPrecision single: after a step every velocity, density and pressure (fluid and walls)
+// is a float; positions are not rounded. fieldPrecision double is the default, bitwise.
+TEST(WcsphScheme, SingleFieldsAreFloatAfterAStep) {
+    const sph::SchemeParams single = coarseTankParams(true);
+    const ParticleSet ps = steppedTank(&single, 3);
+    std::size_t notFloatX = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        EXPECT_TRUE(isFloat(ps.rho[i])) << "rho[" << i << "] = " << ps.rho[i];
+        EXPECT_TRUE(isFloat(ps.p[i])) << "p[" << i << "] = " << ps.p[i];
+        EXPECT_TRUE(isFloat(ps.velocity[i].x()) && isFloat(ps.velocity[i].y()))
+            << "U[" << i << "] = " << ps.velocity[i].transpose();
+        notFloatX += ps.kind[i] == ParticleKind::fluid && !isFloat(ps.position[i].y());
+    }
+    EXPECT_GT(notFloatX, 0u) << "positions must stay double";
+
+    const ParticleSet byDefault = steppedTank(nullptr, 3);
+    const sph::SchemeParams dbl = coarseTankParams(false);
+    const ParticleSet explicitDouble = steppedTank(&dbl, 3);
+    ASSERT_EQ(byDefault.size(), explicitDouble.size());
+    ASSERT_EQ(byDefault.size(), ps.size());
+    std::size_t differ = 0, notFloatRho = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        EXPECT_EQ(byDefault.position[i], explicitDouble.position[i]) << i;
+        EXPECT_EQ(byDefault.velocity[i], explicitDouble.velocity[i]) << i;
+        EXPECT_EQ(byDefault.rho[i], explicitDouble.rho[i]) << i;
+        EXPECT_EQ(byDefault.p[i], explicitDouble.p[i]) << i;
+        differ += byDefault.rho[i] != ps.rho[i];
+        notFloatRho += !isFloat(byDefault.rho[i]);
+    }
+    // The option does something: the double run is not already float, and single differs.
+    EXPECT_GT(notFloatRho, 0u);
+    EXPECT_GT(differ, 0u);
+}
+
 // ---- pair terms on two hand-placed particles ----
 
 TEST(Physics, LinearEquationOfState) {
