@@ -5,7 +5,8 @@
 # and the quantity; write the failing state into failed.<time>/ (complete, ascii, with a
 # 'reason' file); keep the last good time folder (complete, earlier than the failure); and
 # the case must still restart from that folder. Two triggers: the density band (default
-# 0.1) and, with the band opened to 5, a fluid particle crossing the bed.
+# 0.1) and, with the band opened to 5, a fluid particle crossing the bed (found by the
+# periodic check, and with it off by the check before each write).
 #   solverDivergence.sh JUMPGENERATE WCSPHFOAM
 . "$(dirname "${BASH_SOURCE[0]}")/solverCommon.sh"
 jumpGenerate="${1:?jumpGenerate binary}"
@@ -65,4 +66,8 @@ diverge() {
 diverge densityBand "density outside the band" ':' restart
 diverge wallCrossing "fluid particle crossed a wall" \
     'setEntry "$c/system/sphSchemes" densityBand 5' norestart
+# With the periodic check off, the check before each write still stops the run: no time
+# folder may hold a fluid particle behind a wall.
+diverge wallCrossingAtWrite "fluid particle crossed a wall" \
+    'setEntry "$c/system/sphSchemes" densityBand 5; setEntry "$c/system/sphSchemes" wallCheckInterval 0' norestart
 echo "PASS: divergence diagnosed, failing state written, last good time kept"

@@ -139,14 +139,17 @@ int run(Args& args) {
             runTime.requestWriteNow();
             stopSignal.store(0);
         }
+        const auto diverged = [&](const DivergenceError& e) {
+            const auto dir = solver::writeFailedState(runTime, ps, e.what());
+            return DivergenceError(std::string("run diverged ") + e.what() +
+                                   "\n    the failing state is in " + dir.string() +
+                                   "\n    the last good time folder is kept");
+        };
         Scalar dt = 0;
         try {
             dt = scheme.stableDeltaT(runTime.value());
         } catch (const DivergenceError& e) {
-            const auto dir = solver::writeFailedState(runTime, ps, e.what());
-            throw DivergenceError(std::string("run diverged ") + e.what() +
-                                  "\n    the failing state is in " + dir.string() +
-                                  "\n    the last good time folder is kept");
+            throw diverged(e);
         }
         dt = runTime.adjustDeltaT(dt);
         scheme.step(dt);
@@ -168,6 +171,13 @@ int run(Args& args) {
                       << std::setprecision(6) << std::endl;
         }
         if (runTime.writeTime()) {
+            // The scheme checks the walls every wallCheckInterval steps; a written state must
+            // never hold a fluid particle behind a wall, so check once more here.
+            try {
+                scheme.checkWalls(runTime.value());
+            } catch (const DivergenceError& e) {
+                throw diverged(e);
+            }
             const double t0 = wallSince();
             solver::writeTimeFolder(runTime, ps, open);
             runTime.purge();

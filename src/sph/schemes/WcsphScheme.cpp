@@ -22,6 +22,7 @@ public:
     virtual ~SchemeImplBase() = default;
     virtual Scalar stableDeltaT(Scalar time) = 0;
     virtual void step(Scalar dt) = 0;
+    virtual void checkWallsNow(Scalar time) = 0;
     virtual std::size_t scratchBytes() const = 0;
 
     SchemeParams params;
@@ -416,6 +417,15 @@ public:
         ++steps_;
     }
 
+    /// The wall check outside stableDeltaT (before a write): the bins of the last
+    /// stableDeltaT are stale once the buffers have created or removed particles, so sort
+    /// again first. The counting sort is stable, and the next stableDeltaT sorts the same
+    /// positions to the same order, so this changes no result.
+    void checkWallsNow(Scalar time) override {
+        binAndSort();
+        checkWalls(time);
+    }
+
     std::size_t scratchBytes() const override {
         return (x0_.capacity() + u0_.capacity() + acc_.capacity()) * sizeof(Vector2) +
                (rho0_.capacity() + drho_.capacity()) * sizeof(Scalar) + pairs_.bytes() +
@@ -629,6 +639,7 @@ WcsphScheme::~WcsphScheme() = default;
 
 Scalar WcsphScheme::stableDeltaT(Scalar time) { return impl_->stableDeltaT(time); }
 void WcsphScheme::step(Scalar dt) { impl_->step(dt); }
+void WcsphScheme::checkWalls(Scalar time) { impl_->checkWallsNow(time); }
 const SchemeParams& WcsphScheme::params() const { return impl_->params; }
 const SchemeTimers& WcsphScheme::timers() const { return impl_->timers; }
 const StepInfo& WcsphScheme::info() const { return impl_->info; }

@@ -80,6 +80,11 @@ public:
     Scalar stableDeltaT(Scalar time);
     /// Complete the step begun by stableDeltaT().
     void step(Scalar dt);
+    /// Throws DivergenceError if a fluid particle lies behind a wall. Run every
+    /// wallCheckInterval steps by stableDeltaT(); the solver also calls it before it writes
+    /// a time folder, so that no written state holds a particle across a wall. Sorts the
+    /// particles by cell first (as the next stableDeltaT would: no result changes).
+    void checkWalls(Scalar time);
 
     const SchemeParams& params() const;
     const SchemeTimers& timers() const;
