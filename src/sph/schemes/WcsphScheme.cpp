@@ -184,14 +184,80 @@ forceRange(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
     }
 }
 
+/// The same sums as forceRange, one candidate at a time with a branch on the support: for
+/// x86-64 CPUs without AVX2, where the 2-wide masked loop computes exp and the division for
+/// every candidate (2.5 per neighbour) and was 1.7x to 2x slower than a branchy scalar loop
+/// (doc/performance.md). Summation order differs from the SIMD loops (last bits only).
+template <class Kernel>
+void forceRangeScalar(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                      const Kernel& K, const ForceConsts& c, std::ptrdiff_t i0,
+                      std::ptrdiff_t i1, Vector2* acc, Scalar* drho, ForceMax& m) {
+    const double* X = a.x.data();
+    const double* Y = a.y.data();
+    const double* UX = a.ux.data();
+    const double* UY = a.uy.data();
+    const double* R = a.rho.data();
+    const double* P = a.p.data();
+    const double* V = a.vol.data();
+    const Kernel Kl = K;
+    for (std::ptrdiff_t i = i0; i < i1; ++i) {
+        if (kind[i] != ParticleKind::fluid) {
+            acc[i].setZero();
+            drho[i] = 0;
+            continue;
+        }
+        const double xi = X[i], yi = Y[i];
+        const double uxi = UX[i], uyi = UY[i];
+        const double rhoI = R[i], pI = P[i];
+        std::uint32_t rb[3], re[3];
+        cells.rowRanges(Vector2(xi, yi), rb, re);
+        double div = 0, aPx = 0, aPy = 0, aVx = 0, aVy = 0, diff = 0, piMax = 0;
+        std::uint64_t cnt = 0;
+        for (int row = 0; row < 3; ++row) {
+            for (std::uint32_t j = rb[row]; j < re[row]; ++j) {
+                const double rx = xi - X[j], ry = yi - Y[j];
+                const double r2 = rx * rx + ry * ry;
+                if (!(r2 < c.s2 && r2 > 0.0)) {
+                    continue;
+                }
+                const double FV = Kl.FIn(r2) * V[j];
+                const double gx = rx * FV, gy = ry * FV;
+                const double uxIJ = uxi - UX[j], uyIJ = uyi - UY[j];
+                div += uxIJ * gx + uyIJ * gy;
+                const double pSum = pI + P[j];
+                aPx -= pSum * gx;
+                aPy -= pSum * gy;
+                const double inv = 1.0 / (r2 + c.eta2);
+                const double piIJ = (uxIJ * rx + uyIJ * ry) * inv;
+                aVx += piIJ * gx;
+                aVy += piIJ * gy;
+                piMax = std::max(piMax, std::abs(piIJ));
+                const double dRho = (R[j] - rhoI) + (c.hgx * rx + c.hgy * ry);
+                diff += dRho * (-r2 * FV) * inv;
+                ++cnt;
+            }
+        }
+        const double invRho = 1.0 / rhoI;
+        const Vector2 acc1(invRho * (aPx + c.viscCoeff * aVx) + c.gx,
+                           invRho * (aPy + c.viscCoeff * aVy) + c.gy);
+        acc[i] = acc1;
+        drho[i] = rhoI * div + c.diffCoeff * diff;
+        m.a2 = std::max(m.a2, acc1.squaredNorm());
+        m.visc = std::max(m.visc, c.h * piMax);
+        m.u2 = std::max(m.u2, uxi * uxi + uyi * uyi);
+        m.count += cnt;
+    }
+}
+
 // The pair loops are compiled twice: with 2-double vectors for the baseline x86-64 (SSE2)
 // and with 4-double vectors for x86-64-v3 (AVX2 + FMA), chosen once at run time from the CPU,
 // so that a portable build runs AVX2 loops where the machine has them. AVX-512 machines use
 // the AVX2 loops too: GCC 12 lowered the 8-wide mask arithmetic lane by lane with branches,
 // and 8-wide was slower than 4-wide (doc/performance.md). Results differ between the two
 // builds in the last bits (FMA contraction, lane count of the partial sums), never between
-// thread counts or runs. WCSPH_SIMD_WIDTH=2 in the environment forces the baseline loops
-// (for comparisons). The OpenMP regions stay outside these functions: an outlined parallel
+// thread counts or runs. Without AVX2 the force loop is the branchy scalar one
+// (forceRangeScalar) and the wall loop the 2-wide one. WCSPH_SIMD_WIDTH=1 or 2 in the
+// environment forces those paths (2: the 2-wide masked force loop too, for comparisons). The OpenMP regions stay outside these functions: an outlined parallel
 // body would not inherit the target attribute.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__)
 #define WCSPH_X86_DISPATCH 1
@@ -199,9 +265,12 @@ forceRange(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
 #define WCSPH_X86_DISPATCH 0
 #endif
 
-/// Vector width of the pair loops on this machine (2 or 4 doubles).
+/// Vector width of the pair loops on this machine: 4 doubles (AVX2), or 1 (the branchy
+/// scalar force loop, with the 2-wide wall loop) on CPUs without AVX2.
+/// WCSPH_SIMD_WIDTH = 1, 2 or 4 forces a narrower path (2: the 2-wide masked loops, for
+/// comparisons).
 int simdWidth() {
-    int best = 2;
+    int best = 1;
 #if WCSPH_X86_DISPATCH
     if (__builtin_cpu_supports("x86-64-v3")) {
         best = 4;
@@ -211,7 +280,7 @@ int simdWidth() {
 #endif
     if (const char* env = std::getenv("WCSPH_SIMD_WIDTH")) {
         const int w = std::atoi(env);
-        if ((w == 2 || w == 4) && w <= best) {
+        if ((w == 1 || w == 2 || w == 4) && (w <= best || w == 2)) {
             return w;
         }
     }
@@ -263,6 +332,9 @@ template <class Kernel> struct PairLoops {
     static PairLoops select() {
         PairLoops l;
         l.width = simdWidth();
+        if (l.width == 1) {
+            l.force = &forceRangeScalar<Kernel>;
+        }
         if (l.width == 4) {
 #if WCSPH_X86_DISPATCH
             l.force = &forceBlockAvx2<Kernel>;
