@@ -25,6 +25,16 @@ sph::SchemeParams tankParams(double dx, double c0, const boundaries::Box& box) {
     return p;
 }
 
+/// The coarse tank of the tests below: dx 5 mm, 0.1 m long, 0.05 m deep.
+boundaries::TankSpec coarseTank() {
+    boundaries::TankSpec t;
+    t.dx = 0.005;
+    t.length = 0.1;
+    t.depth = 0.05;
+    t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
+    return t;
+}
+
 Vector2 totalMomentum(const ParticleSet& ps) {
     Vector2 m = Vector2::Zero();
     for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -77,11 +87,7 @@ TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
 
 // Hydrostatic tank at rest: velocities stay small and the bottom pressure hydrostatic.
 TEST(WcsphScheme, CoarseHydrostaticTankStaysAtRest) {
-    boundaries::TankSpec t;
-    t.dx = 0.005;
-    t.length = 0.1;
-    t.depth = 0.05;
-    t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
+    const boundaries::TankSpec t = coarseTank();
     ParticleSet ps = boundaries::generateTank(t);
     const boundaries::Box box = boundaries::tankDomain(t);
     sph::SchemeParams p = tankParams(t.dx, t.fluid.c0, box);
@@ -117,13 +123,10 @@ namespace {
 
 bool isFloat(double v) { return static_cast<double>(static_cast<float>(v)) == v; }
 
-/// A coarse tank with a random velocity field (so every field moves), stepped 'steps' times.
+/// The coarse tank with a random velocity field (so every field moves), stepped 'steps'
+/// times.
 ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
-    boundaries::TankSpec t;
-    t.dx = 0.005;
-    t.length = 0.1;
-    t.depth = 0.05;
-    t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
+    const boundaries::TankSpec t = coarseTank();
     ParticleSet ps = boundaries::generateTank(t);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> du(-0.01, 0.01);
@@ -145,11 +148,7 @@ ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
 }
 
 sph::SchemeParams coarseTankParams(bool single) {
-    boundaries::TankSpec t;
-    t.dx = 0.005;
-    t.length = 0.1;
-    t.depth = 0.05;
-    t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
+    const boundaries::TankSpec t = coarseTank();
     sph::SchemeParams p = tankParams(t.dx, t.fluid.c0, boundaries::tankDomain(t));
     p.singleFields = single;
     return p;
