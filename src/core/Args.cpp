@@ -93,6 +93,9 @@ TimeRange parseRange(const std::string& token) {
     if (a.empty() && b.empty()) {
         throw bad();
     }
+    if (r.lo > r.hi) {
+        throw Error("-time: invalid time range '" + token + "': the start is after the end");
+    }
     return r;
 }
 
@@ -171,9 +174,9 @@ std::string Args::usage() const {
     return os.str();
 }
 
-int Args::parse(std::ostream& out, std::ostream& err) {
+bool Args::parseOrThrow() {
     values_.clear();
-    const std::string seeHelp = "See '" + appName_ + " -help' for usage";
+    const std::string seeHelp = "\nSee '" + appName_ + " -help' for usage";
     for (int i = 1; i < argc_; ++i) {
         std::string a = argv_[i];
         if (a == "--help") {
@@ -181,39 +184,45 @@ int Args::parse(std::ostream& out, std::ostream& err) {
         }
         const auto it = options_.find(a);
         if (a.empty() || a[0] != '-') {
-            err << "Unexpected argument: " << a << "\n" << seeHelp << "\n";
-            return 1;
+            throw ArgumentError("Unexpected argument: " + a + seeHelp);
         }
         if (it == options_.end()) {
-            err << "Invalid option: " << a << "\n" << seeHelp << "\n";
-            return 1;
+            throw ArgumentError("Invalid option: " + a + seeHelp);
         }
         if (it->second.argName.empty()) {
             values_[a] = "";
         } else {
             if (i + 1 >= argc_) {
-                err << "Option " << a << " requires an argument <" << it->second.argName
-                    << ">\n"
-                    << seeHelp << "\n";
-                return 1;
+                throw ArgumentError("Option " + a + " requires an argument <" +
+                                    it->second.argName + ">" + seeHelp);
             }
             values_[a] = argv_[++i];
         }
     }
     if (found("-help")) {
-        out << usage();
-        return 0;
+        return true;
     }
     if (found("-time")) {
         try {
             checkTimeRanges(get("-time"));
         } catch (const Error& e) {
-            err << e.what() << "\n" << seeHelp << "\n";
-            return 1;
+            throw ArgumentError(e.what() + seeHelp);
         }
     }
     if (found("-case") && get("-case").empty()) {
-        err << "Option -case: empty directory name\n" << seeHelp << "\n";
+        throw ArgumentError("Option -case: empty directory name" + seeHelp);
+    }
+    return false;
+}
+
+int Args::parse(std::ostream& out, std::ostream& err) {
+    try {
+        if (parseOrThrow()) {
+            out << usage();
+            return 0;
+        }
+    } catch (const ArgumentError& e) {
+        err << e.what() << "\n";
         return 1;
     }
     return -1;
@@ -245,13 +254,25 @@ std::string Args::getOrDefault(const std::string& opt, const std::string& deflt)
 }
 
 std::filesystem::path Args::caseDir() const {
-    // Absolute, so that messages ("no time folder '0.5' in case /path") say where.
-    std::filesystem::path p = std::filesystem::absolute(getOrDefault("-case", "."));
+    // Absolute, for the banner ("Case : /path"); messages use casePath().
+    std::filesystem::path p = std::filesystem::absolute(casePath());
     p = p.lexically_normal();
     if (p.has_parent_path() && p.filename().empty()) {
         p = p.parent_path(); // drop the trailing separator left by "dir/" or "."
     }
     return p;
+}
+
+std::filesystem::path Args::casePath() const {
+    std::filesystem::path p = std::filesystem::path(getOrDefault("-case", ".")).lexically_normal();
+    if (p.has_parent_path() && p.filename().empty()) {
+        p = p.parent_path(); // "dir/" -> "dir"
+    }
+    return p.empty() ? std::filesystem::path(".") : p;
+}
+
+std::filesystem::path caseFile(const std::filesystem::path& casePath, const std::string& rel) {
+    return casePath.empty() || casePath == "." ? std::filesystem::path(rel) : casePath / rel;
 }
 
 std::string Args::commandLine() const {

@@ -52,6 +52,13 @@ private:
     std::string message_;
 };
 
+/// A bad command line (unknown option, missing or malformed option value). what() is the
+/// message followed by the "See 'app -help' for usage" line.
+class ArgumentError : public Error {
+public:
+    explicit ArgumentError(const std::string& message) : Error(message) {}
+};
+
 /// A run that went wrong numerically (NaN, density out of band, particle escaped ...).
 class DivergenceError : public Error {
 public:

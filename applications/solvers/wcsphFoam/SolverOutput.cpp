@@ -1,11 +1,17 @@
 #include "SolverOutput.hpp"
 
+#include "core/Args.hpp"
 #include "io/case/TimeFolder.hpp"
-#include "io/dictionary/Dictionary.hpp"
-#include "core/Error.hpp"
 #include "io/fields/ParticleFields.hpp"
+#include "io/fields/VtkWriter.hpp"
 
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <ctime>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 namespace wcsph::solver {
@@ -13,6 +19,30 @@ namespace wcsph::solver {
 namespace fs = std::filesystem;
 
 namespace {
+
+double peakMemoryMiB() {
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_maxrss / 1024.0; // ru_maxrss is in KiB on Linux
+}
+
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+std::string hms(double seconds) {
+    const long s = static_cast<long>(seconds + 0.5);
+    std::ostringstream o;
+    o << std::setfill('0') << std::setw(2) << s / 3600 << ':' << std::setw(2) << (s / 60) % 60
+      << ':' << std::setw(2) << s % 60;
+    return o.str();
+}
+
+void printCounts(const ParticleSet& ps) {
+    std::cout << "particles = " << ps.size() << " (fluid " << ps.count(ParticleKind::fluid)
+              << ", wall " << ps.count(ParticleKind::wall) << ", inlet "
+              << ps.count(ParticleKind::inlet) << ", outlet " << ps.count(ParticleKind::outlet)
+              << ")";
+}
+
 std::string bufferDict(const boundaries::OpenBoundaries& open) {
     const auto& c = open.counters();
     std::ostringstream s;
@@ -29,8 +59,8 @@ std::string bufferDict(const boundaries::OpenBoundaries& open) {
     s << "massOut     " << c.massOut << ";\n";
     return s.str();
 }
-} // namespace
 
+/// <case>/<timeName>/{particles/, uniform/time, uniform/buffers}, atomically.
 void writeTimeFolder(const io::Time& runTime, const ParticleSet& ps,
                      const boundaries::OpenBoundaries& open) {
     const std::string name = runTime.timeName();
@@ -42,6 +72,7 @@ void writeTimeFolder(const io::Time& runTime, const ParticleSet& ps,
     tf.commit();
 }
 
+/// <case>/failed.<timeName>/ (ascii, full precision) with a README-like 'reason' file.
 fs::path writeFailedState(const io::Time& runTime, const ParticleSet& ps,
                           const std::string& reason) {
     const std::string name = "failed." + runTime.timeName();
@@ -54,85 +85,134 @@ fs::path writeFailedState(const io::Time& runTime, const ParticleSet& ps,
     runTime.writeUniformTime(tf.path());
     io::writeFileAtomic(tf.path() / "reason", reason + "\n");
     tf.commit();
-    return runTime.caseDir() / name;
+    return caseFile(runTime.caseDir(), name);
 }
 
-namespace {
-
-std::string point(const Vector2& x) {
-    std::ostringstream s;
-    s << std::setprecision(8) << '(' << x.x() << ", " << x.y() << ')';
-    return s.str();
-}
-
-/// Refuse, before the first step, particles that the run could never start from: outside
-/// the domain box of constant/particleProperties (the cell grid) or, for fluid, deep behind
-/// a wall (below the bed, or outside the side walls of a tank). Without this the scheme
-/// would stop at t = start as a "divergence" and write a failed.<time>/ folder into the case
-/// for what is an input error. The wall margin (one dx behind the wall surface) is wider
-/// than the scheme's crossing test (half a dx), so a state the run itself wrote is never
-/// refused on restart.
-void checkStartParticles(const fs::path& timeDir, const ParticleSet& ps) {
-    const fs::path propsFile = timeDir.parent_path() / "constant" / "particleProperties";
-    const auto props = io::Dictionary::read(propsFile);
-    const io::Dictionary& domain = props.subDict("domain");
-    const Vector2 lo = domain.get<Vector2>("min");
-    const Vector2 hi = domain.get<Vector2>("max");
-    const double dx = props.get<double>("dx");
-    const bool tank = props.getOrDefault<std::string>("type", "channel") == "tank";
-    const double length = tank ? props.get<double>("length") : 0.0;
-    const fs::path positions = timeDir / "particles" / "positions";
-
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        const Vector2& x = ps.position[i];
-        std::string why;
-        if (!(x.x() >= lo.x() && x.x() <= hi.x() && x.y() >= lo.y() && x.y() <= hi.y())) {
-            why = "is outside the domain box " + point(lo) + " - " + point(hi) +
-                  " of constant/particleProperties";
-        } else if (ps.kind[i] == ParticleKind::fluid && x.y() < -dx) {
-            why = "is below the bed (y = 0): fluid must start on the fluid side of the walls";
-        } else if (ps.kind[i] == ParticleKind::fluid && tank &&
-                   (x.x() < -dx || x.x() > length + dx)) {
-            std::ostringstream s;
-            s << "is outside the tank walls (x = 0 and x = " << length
-              << "): fluid must start on the fluid side of the walls";
-            why = s.str();
-        }
-        if (!why.empty()) {
-            throw InputError(positions.string(), io::fieldValueLine(positions, i), "",
-                             "particle " + std::to_string(i) + " (id " +
-                                 std::to_string(ps.id[i]) + ", " + kindName(ps.kind[i]) +
-                                 ") at " + point(x) + " " + why +
-                                 "; the run is not started");
-        }
-    }
+const char* diffusionName(sph::DensityDiffusion d) {
+    return d == sph::DensityDiffusion::none        ? "none"
+           : d == sph::DensityDiffusion::fourtakas ? "fourtakas"
+                                                   : "molteniColagrossi";
 }
 
 } // namespace
 
-void readBufferState(const fs::path& timeDir, const ParticleSet& ps,
-                     boundaries::OpenBoundaries& open) {
-    // wcsphFoam calls this right after reading the start particles: the place to check them.
-    checkStartParticles(timeDir, ps);
-    const fs::path file = timeDir / "uniform" / "buffers";
-    if (!fs::exists(file)) {
-        open.setNextId(ps.nextId());
+SolverOutput::SolverOutput(io::Time& runTime, const ParticleSet& ps,
+                           const boundaries::OpenBoundaries& open, const Settings& settings)
+    : runTime_(runTime), ps_(ps), open_(open), settings_(settings),
+      wall0_(std::chrono::steady_clock::now()), cpu0_(cpuSeconds()), tStart_(runTime.value()) {
+}
+
+double SolverOutput::wallSeconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+}
+
+void SolverOutput::printSetup() const {
+    const sph::SchemeParams& sp = settings_.scheme;
+    std::cout << "    ";
+    printCounts(ps_);
+    std::cout << "\n    kernel " << (sp.kernel == kernels::KernelType::wendlandC2
+                                         ? kernels::WendlandC2::name
+                                         : kernels::RenormalisedGaussian::name)
+              << ", dx = " << sp.dx << " m, h = " << sp.h << " m, c0 = " << sp.eos.c0
+              << " m/s, alpha = " << sp.alpha << " (nu_art = " << sp.alpha * sp.h * sp.eos.c0 / 8
+              << " m2/s), CFL = " << sp.cfl << "\n    density diffusion "
+              << diffusionName(sp.diffusion) << " (delta = " << sp.delta << "), walls "
+              << (sp.slip == boundaries::WallSlip::freeSlip ? "free slip" : "no slip")
+              << (sp.singleFields ? ", fields U rho p in single precision" : "")
+              << ", threads " << omp_get_max_threads() << "\n";
+    if (open_.params().inflow.active) {
+        std::cout << "    inflow buffer: U1 = " << open_.params().inflow.velocity
+                  << " m/s, h1 = " << open_.params().inflow.depth << " m\n";
+    }
+    if (open_.params().outflow.active) {
+        std::cout << "    outflow buffer: U2 = " << open_.params().outflow.velocity
+                  << " m/s, level " << open_.params().outflow.depth << " m\n";
+    }
+}
+
+void SolverOutput::startLoop() {
+    std::cout << "\nStarting time loop\n" << std::endl;
+    wall0_ = std::chrono::steady_clock::now();
+    cpu0_ = cpuSeconds();
+    tStart_ = runTime_.value();
+}
+
+void SolverOutput::printSignal(int sig) const {
+    std::cout << "\n--> wcsph: caught signal " << sig
+              << ", writing the current time and stopping" << std::endl;
+}
+
+void SolverOutput::stepDone(Scalar dt, const sph::WcsphScheme& scheme) {
+    ++steps_;
+    dtMin_ = std::min(dtMin_, dt);
+    dtMax_ = std::max(dtMax_, dt);
+    const double wall = wallSeconds();
+    if (wall - lastProgress_ <= 10.0) {
         return;
     }
-    const auto d = io::Dictionary::read(file);
-    auto& c = open.counters();
-    open.setNextId(d.get<Label>("nextId"));
-    c.entered = d.get<Label>("entered");
-    c.created = d.get<Label>("created");
-    c.toOutlet = d.get<Label>("toOutlet");
-    c.removed = d.get<Label>("removed");
-    c.backflow = d.getOrDefault<Label>("backflow", 0);
-    c.massIn = d.get<double>("massIn");
-    c.massOut = d.get<double>("massOut");
-    if (open.nextId() < ps.nextId()) {
-        throw d.error("nextId", "smaller than the largest particle id + 1 (" +
-                                    std::to_string(ps.nextId()) + ")");
+    lastProgress_ = wall;
+    const double done = (runTime_.value() - tStart_) / (runTime_.endTime() - tStart_);
+    const double eta = done > 0 ? wall * (1 - done) / done : 0;
+    std::cout << "    progress: t = " << runTime_.value() << " (" << std::fixed
+              << std::setprecision(1) << 100 * done << " %)" << std::defaultfloat
+              << std::setprecision(6) << ", deltaT = " << dt << ", " << std::setprecision(3)
+              << scheme.particleSteps() / wall << " particle-steps/s, estimated time left "
+              << hms(eta) << std::setprecision(6) << std::endl;
+}
+
+void SolverOutput::writeTime(Scalar dt) {
+    const double t0 = wallSeconds();
+    writeTimeFolder(runTime_, ps_, open_);
+    runTime_.purge();
+    if (settings_.writeVTK) {
+        io::writeVtkTime(runTime_.caseDir(), ps_, runTime_.value(), runTime_.timeIndex());
     }
+    ioSeconds_ += wallSeconds() - t0;
+    std::cout << "Time = " << runTime_.timeName() << "\n    deltaT = " << dt << "  ";
+    printCounts(ps_);
+    std::cout << "  steps = " << runTime_.timeIndex() << "\n    ExecutionTime = "
+              << std::setprecision(4) << cpuSeconds() - cpu0_
+              << " s  ClockTime = " << static_cast<long>(wallSeconds() + 0.5) << " s"
+              << std::setprecision(6) << "\n" << std::endl;
+}
+
+DivergenceError SolverOutput::diverged(const DivergenceError& e) const {
+    const fs::path dir = writeFailedState(runTime_, ps_, e.what());
+    return DivergenceError(std::string("run diverged ") + e.what() +
+                           "\n    the failing state is in " + dir.string() +
+                           "\n    the last good time folder is kept");
+}
+
+void SolverOutput::printSummary(const sph::WcsphScheme& scheme) const {
+    const double wall = wallSeconds();
+    const auto& tm = scheme.timers();
+    const double other = std::max(0.0, wall - tm.neighbours - tm.forces - tm.boundaries -
+                                           tm.integration - ioSeconds_);
+    auto share = [&](double t) {
+        std::ostringstream o;
+        o << std::fixed << std::setprecision(1) << (wall > 0 ? 100 * t / wall : 0) << " %";
+        return o.str();
+    };
+    std::cout << "Summary\n"
+              << "    steps " << steps_ << ", deltaT min " << dtMin_ << " max " << dtMax_ << "\n"
+              << "    wall time " << std::setprecision(4) << wall << " s, "
+              << std::setprecision(3) << scheme.particleSteps() / std::max(wall, 1e-9)
+              << " particle-steps/s, " << scheme.interactions() / std::max(wall, 1e-9)
+              << " neighbour interactions/s (" << omp_get_max_threads() << " threads)\n"
+              << "    time shares: neighbour search " << share(tm.neighbours) << ", forces "
+              << share(tm.forces) << ", boundaries " << share(tm.boundaries)
+              << ", integration " << share(tm.integration) << ", I/O " << share(ioSeconds_)
+              << ", other " << share(other) << "\n"
+              << "    peak memory " << std::setprecision(4) << peakMemoryMiB() << " MiB ("
+              << std::setprecision(4)
+              << peakMemoryMiB() * 1048576.0 / std::max<std::size_t>(ps_.size(), 1)
+              << " bytes/particle)\n";
+    if (open_.active()) {
+        const auto& c = open_.counters();
+        std::cout << "    buffers: entered " << c.entered << ", to outlet " << c.toOutlet
+                  << ", removed " << c.removed << ", backflow " << c.backflow << "\n";
+    }
+    std::cout << "\nEnd\n" << std::endl;
 }
 
 } // namespace wcsph::solver

@@ -1,29 +1,65 @@
 #pragma once
 /// \file SolverOutput.hpp
-/// \brief Time folders of the solver: particles, uniform/time and the buffer state, written
-/// atomically; the failed state of a diverged run; the restart state of the buffers.
+/// \brief Everything wcsphFoam writes: the log (setup, progress every 10 s, a block per write
+/// time, the summary) and the time folders (particles, uniform/time, uniform/buffers, written
+/// atomically; VTK when asked; failed.<time>/ of a diverged run).
 
-#include "boundaries/inletOutlet/OpenBoundaries.hpp"
+#include "SolverSettings.hpp"
+
+#include "core/Error.hpp"
 #include "io/case/Time.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 
 namespace wcsph::solver {
 
-/// Write <case>/<timeName>/{particles/, uniform/time, uniform/buffers} atomically.
-void writeTimeFolder(const io::Time& runTime, const ParticleSet& ps,
-                     const boundaries::OpenBoundaries& open);
+class SolverOutput {
+public:
+    SolverOutput(io::Time& runTime, const ParticleSet& ps,
+                 const boundaries::OpenBoundaries& open, const Settings& settings);
 
-/// Write the state of a failed run into <case>/failed.<timeName>/ (ascii, full precision)
-/// with a README-like 'reason' file; returns the folder.
-std::filesystem::path writeFailedState(const io::Time& runTime, const ParticleSet& ps,
-                                       const std::string& reason);
+    /// The model, the buffers and the particle counts.
+    void printSetup() const;
+    /// "Starting time loop"; the wall and CPU clocks of the log start here.
+    void startLoop();
+    /// A SIGINT/SIGTERM was caught: the current time is written and the run stops.
+    void printSignal(int sig) const;
+    /// After each step: the deltaT range and, every 10 s of wall time, a progress line.
+    void stepDone(Scalar dt, const sph::WcsphScheme& scheme);
+    /// Write the current time folder (and VTK), purge old ones and print the time block.
+    void writeTime(Scalar dt);
+    /// Steps, deltaT range, speed, time shares, memory, buffer counters, "End".
+    void printSummary(const sph::WcsphScheme& scheme) const;
 
-/// Restore the buffer counters and the id counter from <start>/uniform/buffers when present;
-/// otherwise start the id counter after the largest id.
-void readBufferState(const std::filesystem::path& timeDir, const ParticleSet& ps,
-                     boundaries::OpenBoundaries& open);
+    /// f() with a divergence turned into the solver's message: the failing state is written
+    /// to failed.<time>/ and the DivergenceError rethrown naming that folder.
+    template <class F> auto failSafe(F&& f) {
+        try {
+            return f();
+        } catch (const DivergenceError& e) {
+            throw diverged(e);
+        }
+    }
+
+private:
+    DivergenceError diverged(const DivergenceError& e) const;
+    double wallSeconds() const;
+
+    io::Time& runTime_;
+    const ParticleSet& ps_;
+    const boundaries::OpenBoundaries& open_;
+    const Settings& settings_;
+    std::chrono::steady_clock::time_point wall0_;
+    double cpu0_;
+    Scalar tStart_;
+    double lastProgress_ = 0;
+    double ioSeconds_ = 0;
+    Label steps_ = 0;
+    Scalar dtMin_ = 1e300;
+    Scalar dtMax_ = 0;
+};
 
 } // namespace wcsph::solver

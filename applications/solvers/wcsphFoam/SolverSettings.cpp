@@ -1,5 +1,7 @@
 #include "SolverSettings.hpp"
 
+#include "core/Args.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -43,10 +45,10 @@ boundaries::BufferZone readZone(const io::Dictionary& pp, const std::string& nam
 
 Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary& controlDict) {
     Settings s;
-    const auto physical = io::Dictionary::read(caseDir / "constant" / "physicalProperties");
+    const auto physical = io::Dictionary::read(caseFile(caseDir, "constant/physicalProperties"));
     physical.checkKeys({"rho0", "g", "nu", "FoamFile"});
-    const auto particles = io::Dictionary::read(caseDir / "constant" / "particleProperties");
-    const auto schemes = io::Dictionary::read(caseDir / "system" / "sphSchemes");
+    const auto particles = io::Dictionary::read(caseFile(caseDir, "constant/particleProperties"));
+    const auto schemes = io::Dictionary::read(caseFile(caseDir, "system/sphSchemes"));
     schemes.checkKeys({"kernel", "hByDx", "cfl", "viscosity", "densityDiffusion", "walls",
                        "densityBand", "skin", "writeVTK", "wallCheckInterval",
                        "fieldPrecision"});

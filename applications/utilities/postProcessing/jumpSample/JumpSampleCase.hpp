@@ -40,6 +40,9 @@ struct RunResult {
 /// Throws wcsph::Error (InputError for bad files) on failure.
 RunResult run(const SampleSettings& settings, const RunOptions& options, std::ostream& log);
 
+/// "Wrote <case>/postProcessing/jumpSample/report.dat" and the pictures, one a line.
+void printWritten(const RunResult& result, std::ostream& log);
+
 /// The write times whose values fall in the averaging window (indices into 'times').
 /// Throws InputError (at the averaging entry) when the window holds no time.
 std::vector<std::size_t> windowIndices(const Averaging& averaging,

@@ -6,7 +6,7 @@
 /// folders without uniform/time (0/, hand-made ones) get their position in the list of
 /// times, and if that would give two times one file, every time uses its position.
 
-#include "core/Args.hpp"
+#include "core/Application.hpp"
 #include "core/Error.hpp"
 #include "io/case/Time.hpp"
 #include "io/fields/ParticleFields.hpp"
@@ -52,9 +52,8 @@ std::vector<TimeEntry> indexTimes(const fs::path& caseDir,
     return out;
 }
 
-int run(const Args& args) {
-    printBanner(args);
-    const fs::path caseDir = args.caseDir();
+int convert(const Args& args) {
+    const fs::path caseDir = args.casePath();
     if (!fs::is_directory(caseDir)) {
         throw Error(caseDir.string() + ": no such case directory");
     }
@@ -101,28 +100,16 @@ int run(const Args& args) {
     }
     std::cout << "Wrote " << written << " time(s); open VTK/particles.pvd in ParaView\n\nEnd\n"
               << std::endl;
-    return 0;
+    return exitSuccess;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    Args args(argc, argv, "particlesToVTK",
-              "Write the particles of each selected time folder as XML VTK PolyData "
-              "(VTK/particles_<index>.vtp,\nappended binary, one vertex per particle) and "
-              "the collection VTK/particles.pvd for ParaView.");
-    args.addTimeOptions();
-    args.parse();
-    try {
-        return run(args);
-    } catch (const Error& e) {
-        std::cout << std::flush;
-        std::cerr << "\n--> wcsph FATAL ERROR:\n    " << e.what() << "\n\nwcsph exiting\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cout << std::flush;
-        std::cerr << "\n--> wcsph FATAL ERROR (internal):\n    " << e.what()
-                  << "\n\nwcsph exiting\n";
-        return 2;
-    }
+    Application app(argc, argv, "particlesToVTK",
+                    "Write the particles of each selected time folder as XML VTK PolyData "
+                    "(VTK/particles_<index>.vtp,\nappended binary, one vertex per particle) and "
+                    "the collection VTK/particles.pvd for ParaView.");
+    app.args().addTimeOptions();
+    return app.run(convert);
 }

@@ -1,0 +1,23 @@
+#pragma once
+/// \file StartState.hpp
+/// \brief The state a run starts from: the particles of the start time folder (checked
+/// against the domain and the walls before the first step) and the buffer counters of
+/// <start>/uniform/buffers.
+
+#include "boundaries/inletOutlet/OpenBoundaries.hpp"
+#include "io/case/Time.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace wcsph::solver {
+
+/// Read <start>/particles (at least one fluid particle) and refuse particles the run could
+/// never start from: outside the domain box of constant/particleProperties, or fluid deep
+/// behind a wall. Paths in messages are as the user gave the case ("0/particles/kind").
+ParticleSet readStartParticles(const io::Time& runTime);
+
+/// Restore the buffer counters and the id counter from <start>/uniform/buffers when present;
+/// otherwise start the id counter after the largest id.
+void readBufferState(const io::Time& runTime, const ParticleSet& ps,
+                     boundaries::OpenBoundaries& open);
+
+} // namespace wcsph::solver
