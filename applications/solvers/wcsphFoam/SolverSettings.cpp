@@ -1,24 +1,18 @@
 #include "SolverSettings.hpp"
 
 #include "core/Args.hpp"
+#include "io/dictionary/DictionaryChecks.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace wcsph::solver {
 
 namespace {
 
-/// A number as the user would write it (6 significant digits, no trailing zeros).
-std::string show(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
-Vector2 readGravity(const io::Dictionary& d) {
-    return d.get<Vector2>("g");
-}
+using io::getEnumOrDefault;
+using io::getInRangeOrDefault;
+using io::getPositive;
+using io::showValue;
 
 boundaries::BufferZone readZone(const io::Dictionary& pp, const std::string& name) {
     boundaries::BufferZone z;
@@ -29,14 +23,11 @@ boundaries::BufferZone readZone(const io::Dictionary& pp, const std::string& nam
     z.active = true;
     z.xStart = d.get<double>("xStart");
     z.xEnd = d.get<double>("xEnd");
-    z.depth = d.get<double>("depth");
+    z.depth = getPositive<double>(d, "depth");
     z.velocity = d.get<double>("velocity");
     z.layers = d.getOrDefault<int>("layers", 4);
     if (!(z.xEnd > z.xStart)) {
         throw d.error("xEnd", "must be greater than xStart");
-    }
-    if (!(z.depth > 0)) {
-        throw d.error("depth", "must be positive");
     }
     return z;
 }
@@ -54,52 +45,37 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
                        "fieldPrecision"});
 
     sph::SchemeParams& p = s.scheme;
-    const std::string kernel = schemes.getChoiceOrDefault(
-        "kernel", kernels::kernelNames(), kernels::RenormalisedGaussian::name);
-    p.kernel = kernel == kernels::WendlandC2::name ? kernels::KernelType::wendlandC2
-                                                   : kernels::KernelType::renormalisedGaussian;
-    p.dx = particles.get<double>("dx");
-    if (!(p.dx > 0)) {
-        throw particles.error("dx", "must be positive, found " + show(p.dx));
-    }
+    p.kernel = getEnumOrDefault<kernels::KernelType>(
+        schemes, "kernel",
+        {{kernels::RenormalisedGaussian::name, kernels::KernelType::renormalisedGaussian},
+         {kernels::WendlandC2::name, kernels::KernelType::wendlandC2}},
+        kernels::KernelType::renormalisedGaussian);
+    p.dx = getPositive<double>(particles, "dx");
     const double defaultHByDx =
         p.kernel == kernels::KernelType::wendlandC2 ? 2.0 : 4.0 / 3.0;
-    const double hByDx = schemes.getOrDefault<double>("hByDx", defaultHByDx);
-    if (!(hByDx >= 0.5 && hByDx <= 4)) {
-        throw schemes.error("hByDx", "must be between 0.5 and 4, found " + show(hByDx));
-    }
-    p.h = hByDx * p.dx;
-    p.eos.rho0 = physical.get<double>("rho0");
-    if (!(p.eos.rho0 > 0)) {
-        throw physical.error("rho0", "must be positive, found " + show(p.eos.rho0));
-    }
-    p.g = readGravity(physical);
-    p.eos.c0 = particles.get<double>("c0");
-    if (!(p.eos.c0 > 0)) {
-        throw particles.error("c0", "must be positive, found " + show(p.eos.c0));
-    }
+    p.h = getInRangeOrDefault(schemes, "hByDx", 0.5, 4.0, defaultHByDx) * p.dx;
+    p.eos.rho0 = getPositive<double>(physical, "rho0");
+    p.g = physical.get<Vector2>("g");
+    p.eos.c0 = getPositive<double>(particles, "c0");
 
     const io::Dictionary visc = schemes.subDictOrEmpty("viscosity");
     visc.checkKeys({"alpha"});
-    p.alpha = visc.getOrDefault<double>("alpha", 0.02);
-    if (!(p.alpha >= 0)) {
-        throw visc.error("alpha", "must be >= 0, found " + show(p.alpha));
-    }
+    p.alpha = io::getAtLeastOrDefault(visc, "alpha", 0.0, 0.02);
     const io::Dictionary diff = schemes.subDictOrEmpty("densityDiffusion");
     diff.checkKeys({"type", "delta"});
-    const std::string dType = diff.getChoiceOrDefault(
-        "type", {"none", "molteniColagrossi", "fourtakas"}, "fourtakas");
-    p.diffusion = dType == "none"                ? sph::DensityDiffusion::none
-                  : dType == "molteniColagrossi" ? sph::DensityDiffusion::molteniColagrossi
-                                                 : sph::DensityDiffusion::fourtakas;
-    p.delta = diff.getOrDefault<double>("delta", 0.1);
-    if (!(p.delta >= 0 && p.delta <= 1)) {
-        throw diff.error("delta", "must be between 0 and 1, found " + show(p.delta));
-    }
+    p.diffusion = getEnumOrDefault<sph::DensityDiffusion>(
+        diff, "type",
+        {{"none", sph::DensityDiffusion::none},
+         {"molteniColagrossi", sph::DensityDiffusion::molteniColagrossi},
+         {"fourtakas", sph::DensityDiffusion::fourtakas}},
+        sph::DensityDiffusion::fourtakas);
+    p.delta = getInRangeOrDefault(diff, "delta", 0.0, 1.0, 0.1);
     const io::Dictionary walls = schemes.subDictOrEmpty("walls");
     walls.checkKeys({"slip"});
-    const std::string slip = walls.getChoiceOrDefault("slip", {"free", "no"}, "free");
-    p.slip = slip == "no" ? boundaries::WallSlip::noSlip : boundaries::WallSlip::freeSlip;
+    p.slip = getEnumOrDefault<boundaries::WallSlip>(
+        walls, "slip",
+        {{"free", boundaries::WallSlip::freeSlip}, {"no", boundaries::WallSlip::noSlip}},
+        boundaries::WallSlip::freeSlip);
 
     // CFL: controlDict maxCo or sphSchemes cfl (both given and different is an error).
     double cfl = 0.2;
@@ -112,28 +88,22 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
         const double c = controlDict.get<double>("maxCo");
         if (inSchemes && c != cfl) {
             throw controlDict.error("maxCo", "differs from 'cfl' in system/sphSchemes (" +
-                                                 show(cfl) + "); give only one");
+                                                 showValue(cfl) + "); give only one");
         }
         cfl = c;
     }
     if (!(cfl > 0 && cfl <= 1)) {
-        const std::string why = "CFL number must be in (0, 1], found " + show(cfl) +
+        const std::string why = "CFL number must be in (0, 1], found " + showValue(cfl) +
                                 (cfl > 1 ? " (CFL above 1 is unstable)" : "");
         throw(inControl ? controlDict.error("maxCo", why) : schemes.error("cfl", why));
     }
     p.cfl = cfl;
-    p.densityBand = schemes.getOrDefault<double>("densityBand", 0.1);
-    if (!(p.densityBand > 0)) {
-        throw schemes.error("densityBand", "must be positive, found " + show(p.densityBand));
-    }
-    p.skin = schemes.getOrDefault<double>("skin", 0.1);
-    if (!(p.skin >= 0 && p.skin <= 1)) {
-        throw schemes.error("skin", "must be between 0 and 1 (fraction of h)");
-    }
+    p.densityBand = io::getPositiveOrDefault(schemes, "densityBand", 0.1);
+    p.skin = getInRangeOrDefault(schemes, "skin", 0.0, 1.0, 0.1); // a fraction of h
     p.wallCheckInterval = schemes.getOrDefault<int>("wallCheckInterval", 50);
     // Storage precision of velocity, rho and p (positions are always double).
-    p.singleFields =
-        schemes.getChoiceOrDefault("fieldPrecision", {"double", "single"}, "double") == "single";
+    p.singleFields = getEnumOrDefault<bool>(schemes, "fieldPrecision",
+                                            {{"double", false}, {"single", true}}, false);
     s.writeVTK = schemes.getOrDefault<bool>("writeVTK", false);
 
     const io::Dictionary& domain = particles.subDict("domain");
