@@ -8,7 +8,7 @@
 /// integration). Aspect ratio 10 : 1 (channel-like), dx = 1 mm, renormalised Gaussian at
 /// h = 4/3 dx, c0 = 10 sqrt(g H). The fluid count is within a few per cent of the requested N.
 
-#include "boundaries/ChannelGeometry.hpp"
+#include "generation/ChannelGeometry.hpp"
 #include "boundaries/inletOutlet/OpenBoundaries.hpp"
 #include "sph/schemes/WcsphScheme.hpp"
 
@@ -27,7 +27,7 @@ struct StillChannel {
 inline StillChannel makeStillChannel(std::int64_t nFluid, double dx = 0.001) {
     const int rows = std::max(4, static_cast<int>(std::lround(std::sqrt(nFluid / 10.0))));
     const int cols = static_cast<int>((nFluid + rows - 1) / rows);
-    boundaries::ChannelSpec spec;
+    generation::ChannelSpec spec;
     spec.dx = dx;
     spec.length = cols * dx;
     spec.jumpPosition = 0.5 * spec.length;
@@ -38,8 +38,8 @@ inline StillChannel makeStillChannel(std::int64_t nFluid, double dx = 0.001) {
     spec.fluid.c0 = 10 * std::sqrt(9.81 * spec.upstream.depth);
 
     StillChannel c;
-    c.set = boundaries::generateChannel(spec);
-    const boundaries::Box box = boundaries::channelDomain(spec, 2 * spec.upstream.depth);
+    c.set = generation::generateChannel(spec);
+    const generation::Box box = generation::channelDomain(spec, 2 * spec.upstream.depth);
     sph::SchemeParams& p = c.params;
     p.kernel = kernels::KernelType::renormalisedGaussian;
     p.dx = dx;

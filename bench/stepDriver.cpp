@@ -134,13 +134,13 @@ TankFigures tankFigures(const ParticleSet& ps, double dx, double depth) {
 }
 
 int runTank(double dx, double endTime, bool single) {
-    boundaries::TankSpec t;
+    generation::TankSpec t;
     t.dx = dx;
     t.length = 0.4;
     t.depth = 0.2;
     t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
-    ParticleSet ps = boundaries::generateTank(t);
-    const boundaries::Box box = boundaries::tankDomain(t);
+    ParticleSet ps = generation::generateTank(t);
+    const generation::Box box = generation::tankDomain(t);
     sph::SchemeParams p;
     p.dx = dx;
     p.h = 4.0 / 3.0 * dx;

@@ -1,4 +1,4 @@
-#include "boundaries/ChannelGeometry.hpp"
+#include "generation/ChannelGeometry.hpp"
 #include "boundaries/inletOutlet/OpenBoundaries.hpp"
 #include "sph/schemes/WcsphScheme.hpp"
 
@@ -13,7 +13,7 @@ using namespace wcsph;
 namespace {
 
 struct Channel {
-    boundaries::ChannelSpec spec;
+    generation::ChannelSpec spec;
     ParticleSet ps;
     boundaries::OpenBoundaryParams open;
     sph::SchemeParams scheme;
@@ -28,13 +28,13 @@ Channel makeChannel() {
     s.upstream = {0.02, 0.5};
     s.downstream = {0.02, 0.5};
     s.fluid.c0 = 10;
-    c.ps = boundaries::generateChannel(s);
+    c.ps = generation::generateChannel(s);
     c.open.dx = s.dx;
     c.open.c0 = s.fluid.c0;
     c.open.inflow = {true, -s.inflowLayers * s.dx, 0.0, 0.02, 0.5, s.inflowLayers};
     c.open.outflow = {true, s.length, s.length + s.outflowLayers * s.dx, 0.02, 0.5,
                       s.outflowLayers};
-    const boundaries::Box box = boundaries::channelDomain(s, 0.1);
+    const generation::Box box = generation::channelDomain(s, 0.1);
     c.scheme.dx = s.dx;
     c.scheme.h = 4.0 / 3.0 * s.dx;
     c.scheme.eos.c0 = s.fluid.c0;

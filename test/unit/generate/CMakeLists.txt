@@ -1,6 +1,6 @@
-# Unit tests of the initial-condition generator: geometry (src/boundaries/ChannelGeometry)
+# Unit tests of the initial-condition generator: geometry (src/generation/ChannelGeometry)
 # and jumpGenerate's dictionary handling.
-wcsph_add_unit_test(channelGeometryTest ChannelGeometryTest.cpp LIBS wcsph_boundaries)
+wcsph_add_unit_test(channelGeometryTest ChannelGeometryTest.cpp LIBS wcsph_generation)
 if(TARGET jumpGenerateCase)
     wcsph_add_unit_test(jumpGenerateCaseTest JumpGenerateCaseTest.cpp LIBS jumpGenerateCase)
 endif()

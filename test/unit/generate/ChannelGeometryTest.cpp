@@ -1,6 +1,6 @@
-/// Unit tests of boundaries/ChannelGeometry: the lattice, counts, hydrostatics, ids, mirrors.
+/// Unit tests of generation/ChannelGeometry: the lattice, counts, hydrostatics, ids, mirrors.
 
-#include "boundaries/ChannelGeometry.hpp"
+#include "generation/ChannelGeometry.hpp"
 #include "core/Error.hpp"
 
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <set>
 
 using namespace wcsph;
-using namespace wcsph::boundaries;
+using namespace wcsph::generation;
 
 namespace {
 

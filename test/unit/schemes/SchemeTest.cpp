@@ -1,4 +1,4 @@
-#include "boundaries/ChannelGeometry.hpp"
+#include "generation/ChannelGeometry.hpp"
 #include "boundaries/walls/GhostWalls.hpp"
 #include "particles/CellList.hpp"
 #include "sph/schemes/WcsphScheme.hpp"
@@ -14,7 +14,7 @@ using namespace wcsph;
 
 namespace {
 
-sph::SchemeParams tankParams(double dx, double c0, const boundaries::Box& box) {
+sph::SchemeParams tankParams(double dx, double c0, const generation::Box& box) {
     sph::SchemeParams p;
     p.dx = dx;
     p.h = 4.0 / 3.0 * dx;
@@ -26,8 +26,8 @@ sph::SchemeParams tankParams(double dx, double c0, const boundaries::Box& box) {
 }
 
 /// The coarse tank of the tests below: dx 5 mm, 0.1 m long, 0.05 m deep.
-boundaries::TankSpec coarseTank() {
-    boundaries::TankSpec t;
+generation::TankSpec coarseTank() {
+    generation::TankSpec t;
     t.dx = 0.005;
     t.length = 0.1;
     t.depth = 0.05;
@@ -87,9 +87,9 @@ TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
 
 // Hydrostatic tank at rest: velocities stay small and the bottom pressure hydrostatic.
 TEST(WcsphScheme, CoarseHydrostaticTankStaysAtRest) {
-    const boundaries::TankSpec t = coarseTank();
-    ParticleSet ps = boundaries::generateTank(t);
-    const boundaries::Box box = boundaries::tankDomain(t);
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    const generation::Box box = generation::tankDomain(t);
     sph::SchemeParams p = tankParams(t.dx, t.fluid.c0, box);
     sph::WcsphScheme scheme(p, ps);
     double time = 0;
@@ -126,8 +126,8 @@ bool isFloat(double v) { return static_cast<double>(static_cast<float>(v)) == v;
 /// The coarse tank with a random velocity field (so every field moves), stepped 'steps'
 /// times.
 ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
-    const boundaries::TankSpec t = coarseTank();
-    ParticleSet ps = boundaries::generateTank(t);
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> du(-0.01, 0.01);
     for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -136,7 +136,7 @@ ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
         }
     }
     const sph::SchemeParams p =
-        override ? *override : tankParams(t.dx, t.fluid.c0, boundaries::tankDomain(t));
+        override ? *override : tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
     sph::WcsphScheme scheme(p, ps);
     double time = 0;
     for (int s = 0; s < steps; ++s) {
@@ -148,8 +148,8 @@ ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
 }
 
 sph::SchemeParams coarseTankParams(bool single) {
-    const boundaries::TankSpec t = coarseTank();
-    sph::SchemeParams p = tankParams(t.dx, t.fluid.c0, boundaries::tankDomain(t));
+    const generation::TankSpec t = coarseTank();
+    sph::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
     p.singleFields = single;
     return p;
 }
@@ -291,18 +291,18 @@ TEST(Physics, ContinuityAndDiffusionSigns) {
 // Free-slip ghost: a fluid layer moving along the bed gives its ghosts the same tangential
 // velocity and the opposite normal one, and the hydrostatic pressure below the bed.
 TEST(GhostWalls, FreeSlipMirrorsNormalVelocityAndCarriesHydrostatics) {
-    boundaries::TankSpec t;
+    generation::TankSpec t;
     t.dx = 0.005;
     t.length = 0.2;
     t.depth = 0.05;
     t.fluid.c0 = 10;
-    ParticleSet ps = boundaries::generateTank(t);
+    ParticleSet ps = generation::generateTank(t);
     for (std::size_t i = 0; i < ps.size(); ++i) {
         if (ps.kind[i] == ParticleKind::fluid) {
             ps.velocity[i] = Vector2(0.2, -0.05);
         }
     }
-    const boundaries::Box box = boundaries::tankDomain(t);
+    const generation::Box box = generation::tankDomain(t);
     const kernels::RenormalisedGaussian K(4.0 / 3.0 * t.dx);
     CellList cells(box.min, box.max, K.support());
     cells.build(ps.position);

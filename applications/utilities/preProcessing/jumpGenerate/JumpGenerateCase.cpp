@@ -1,6 +1,9 @@
 #include "JumpGenerateCase.hpp"
 
+#include "core/Args.hpp"
 #include "core/Error.hpp"
+#include "generation/ChannelGeometry.hpp"
+#include "io/dictionary/DictionaryChecks.hpp"
 #include "io/case/TimeFolder.hpp"
 
 #include <charconv>
@@ -14,194 +17,6 @@ namespace wcsph::jumpGenerate {
 namespace fs = std::filesystem;
 using io::Dictionary;
 
-namespace {
-
-/// Above this the tool refuses: a typo in dx (1e-5 for 1e-3) would otherwise fill the memory.
-constexpr double maxParticles = 5e7;
-
-std::string str(Scalar v) {
-    std::ostringstream os;
-    os << std::setprecision(6) << v;
-    return os.str();
-}
-
-Scalar positive(const Dictionary& d, const std::string& key) {
-    const Scalar v = d.get<Scalar>(key);
-    if (!(v > 0) || !std::isfinite(v)) {
-        throw d.error(key, "must be greater than 0, found " + str(v));
-    }
-    return v;
-}
-
-Scalar positiveOrDefault(const Dictionary& d, const std::string& key, Scalar deflt) {
-    return d.found(key) ? positive(d, key) : deflt;
-}
-
-int layersOrDefault(const Dictionary& d, const std::string& key, int deflt) {
-    const int n = d.getOrDefault<int>(key, deflt);
-    if (n < 1) {
-        throw d.error(key, "must be at least 1, found " + std::to_string(n));
-    }
-    return n;
-}
-
-/// A depth must hold at least one lattice row: (0 + 0.5) dx < depth.
-void checkRows(const Dictionary& d, const std::string& key, Scalar depth, Scalar dx) {
-    if (boundaries::latticeRows(depth, dx) < 1) {
-        throw d.error(key, "depth " + str(depth) + " holds no particle row at dx = " + str(dx) +
-                               " (it must exceed dx/2)");
-    }
-}
-
-/// The given length when it is a whole number of dx (to round-off), else nx dx.
-Scalar wholeLength(Scalar given, int nx, Scalar dx) {
-    return std::abs(nx * dx - given) <= 1e-9 * given ? given : nx * dx;
-}
-
-void parseChannel(const Dictionary& d, GenerateInput& in) {
-    d.checkKeys({"type", "dx", "nWallLayers", "c0", "soundSpeedFactor", "length", "height",
-                 "jumpPosition", "upstream", "downstream", "inflow", "outflow"});
-    auto& c = in.channel;
-    c.dx = positive(d, "dx");
-    c.nWallLayers = layersOrDefault(d, "nWallLayers", 4);
-    in.lengthGiven = positive(d, "length");
-    const int nx = boundaries::latticeColumns(in.lengthGiven, c.dx);
-    c.length = wholeLength(in.lengthGiven, nx, c.dx);
-    if (c.length != in.lengthGiven) {
-        in.warnings.push_back("length " + str(in.lengthGiven) + " is not a whole number of dx = " +
-                              str(c.dx) + ": using " + str(c.length));
-    }
-
-    const Dictionary& up = d.subDict("upstream");
-    up.checkKeys({"depth", "velocity"});
-    c.upstream.depth = positive(up, "depth");
-    c.upstream.velocity = positive(up, "velocity");
-    checkRows(up, "depth", c.upstream.depth, c.dx);
-
-    const Scalar g = -in.g.y();
-    const Dictionary down = d.subDictOrEmpty("downstream");
-    down.checkKeys({"depth", "velocity"});
-    in.downstreamDepthGiven = down.found("depth");
-    in.downstreamVelocityGiven = down.found("velocity");
-    c.downstream.depth = in.downstreamDepthGiven
-                             ? positive(down, "depth")
-                             : boundaries::belangerDepth(c.upstream.depth, c.upstream.velocity, g);
-    c.downstream.velocity = in.downstreamVelocityGiven
-                                ? positive(down, "velocity")
-                                : c.upstream.depth * c.upstream.velocity / c.downstream.depth;
-    checkRows(in.downstreamDepthGiven ? down : d, in.downstreamDepthGiven ? "depth" : "upstream",
-              c.downstream.depth, c.dx);
-
-    const Scalar hMax = std::max(c.upstream.depth, c.downstream.depth);
-    if (d.found("height")) {
-        in.channelHeight = positive(d, "height");
-        if (c.upstream.depth >= in.channelHeight) {
-            throw up.error("depth", "upstream depth " + str(c.upstream.depth) +
-                                        " must be below the channel height " +
-                                        str(in.channelHeight));
-        }
-        if (c.downstream.depth >= in.channelHeight) {
-            throw (in.downstreamDepthGiven ? down : d)
-                .error(in.downstreamDepthGiven ? "depth" : "height",
-                       "downstream depth " + str(c.downstream.depth) +
-                           " must be below the channel height " + str(in.channelHeight));
-        }
-    } else {
-        in.channelHeight = 3 * hMax;
-    }
-
-    c.jumpPosition = d.found("jumpPosition") ? d.get<Scalar>("jumpPosition") : 0.5 * c.length;
-    if (!(c.jumpPosition > 0 && c.jumpPosition < c.length)) {
-        throw d.error("jumpPosition", "must lie inside the flume (0, " + str(c.length) +
-                                          "), found " + str(c.jumpPosition));
-    }
-    const Dictionary inflow = d.subDictOrEmpty("inflow");
-    inflow.checkKeys({"layers"});
-    c.inflowLayers = layersOrDefault(inflow, "layers", 4);
-    const Dictionary outflow = d.subDictOrEmpty("outflow");
-    outflow.checkKeys({"layers"});
-    c.outflowLayers = layersOrDefault(outflow, "layers", 4);
-
-    const double estimate =
-        (nx + c.inflowLayers + c.outflowLayers + 2.0 * c.nWallLayers) *
-        (c.nWallLayers + hMax / c.dx);
-    if (estimate > maxParticles) {
-        throw d.error("dx", "dx = " + str(c.dx) + " over a length of " + str(in.lengthGiven) +
-                                " m and a depth of " + str(hMax) + " m gives about " +
-                                str(estimate) + " particles, more than the limit " +
-                                str(maxParticles) + " (check dx and length)");
-    }
-
-    in.waveSpeed = boundaries::channelWaveSpeed(c.upstream, c.downstream, g);
-    const Scalar fr1 = boundaries::froudeNumber(c.upstream.velocity, c.upstream.depth, g);
-    if (fr1 <= 1) {
-        in.warnings.push_back("upstream Froude number " + str(fr1) +
-                              " <= 1: the inflow is not supercritical, no jump can form");
-    }
-}
-
-void parseTank(const Dictionary& d, GenerateInput& in) {
-    d.checkKeys({"type", "dx", "nWallLayers", "c0", "soundSpeedFactor", "length", "depth",
-                 "wallHeight", "column"});
-    auto& t = in.tank;
-    t.dx = positive(d, "dx");
-    t.nWallLayers = layersOrDefault(d, "nWallLayers", 4);
-    in.lengthGiven = positive(d, "length");
-    const int nx = boundaries::latticeColumns(in.lengthGiven, t.dx);
-    t.length = wholeLength(in.lengthGiven, nx, t.dx);
-    if (t.length != in.lengthGiven) {
-        in.warnings.push_back("length " + str(in.lengthGiven) + " is not a whole number of dx = " +
-                              str(t.dx) + ": using " + str(t.length));
-    }
-    t.depth = positive(d, "depth");
-    checkRows(d, "depth", t.depth, t.dx);
-    if (d.isDict("column")) {
-        const Dictionary& col = d.subDict("column");
-        col.checkKeys({"length", "depth"});
-        boundaries::DamColumn c;
-        c.length = positive(col, "length");
-        c.depth = positive(col, "depth");
-        if (c.length >= t.length) {
-            throw col.error("length", "the column must end inside the tank (length < " +
-                                          str(t.length) + "), found " + str(c.length));
-        }
-        checkRows(col, "depth", c.depth, t.dx);
-        t.column = c;
-    } else if (d.found("column")) {
-        throw d.error("column", "expected a sub-dictionary { length ...; depth ...; }");
-    }
-    const Scalar hMax = t.column ? std::max(t.depth, t.column->depth) : t.depth;
-    if (d.found("wallHeight")) {
-        t.wallHeight = positive(d, "wallHeight");
-        if (hMax >= t.wallHeight) {
-            throw d.error("wallHeight", "must be above the water depth " + str(hMax) +
-                                            ", found " + str(t.wallHeight));
-        }
-    } else {
-        t.wallHeight = boundaries::defaultWallHeight(t);
-    }
-    const double estimate =
-        (nx + 2.0 * t.nWallLayers) * (t.nWallLayers + t.wallHeight / t.dx);
-    if (estimate > maxParticles) {
-        throw d.error("dx", "dx = " + str(t.dx) + " over a length of " + str(in.lengthGiven) +
-                                " m and walls " + str(t.wallHeight) + " m high gives about " +
-                                str(estimate) + " particles, more than the limit " +
-                                str(maxParticles) + " (check dx and length)");
-    }
-    in.waveSpeed = boundaries::tankWaveSpeed(t.depth, t.column, -in.g.y());
-}
-
-} // namespace
-
-fs::path caseFile(const fs::path& caseDir, const std::string& rel) {
-    std::error_code ec;
-    if (caseDir.empty() || caseDir == "." ||
-        fs::equivalent(caseDir, fs::current_path(ec), ec)) {
-        return fs::path(rel);
-    }
-    return caseDir / rel;
-}
-
 std::string formatNumber(Scalar v) {
     char buf[64];
     const auto r = std::to_chars(buf, buf + sizeof(buf), v);
@@ -211,71 +26,21 @@ std::string formatNumber(Scalar v) {
 GenerateInput parseInput(const Dictionary& gen, const Dictionary& phys,
                          const Dictionary* sphSchemes, const Dictionary* controlDict) {
     GenerateInput in;
-
-    // constant/physicalProperties: gravity first, the geometry's hydraulics need it.
-    phys.checkKeys({"rho0", "g", "nu"});
-    in.rho0 = positive(phys, "rho0");
-    in.g = phys.get<Vector2>("g");
-    if (!(in.g.y() < 0) || !in.g.allFinite()) {
-        throw phys.error("g", "gravity must point down the y axis (bed at y = 0), e.g. "
-                              "(0 -9.81), found (" + str(in.g.x()) + " " + str(in.g.y()) + ")");
-    }
-    if (in.g.x() != 0) {
-        in.warnings.push_back("g has an x component " + str(in.g.x()) +
-                              ": the initial state is hydrostatic along y only");
-    }
-    if (phys.found("nu") && !(phys.get<Scalar>("nu") >= 0)) {
-        throw phys.error("nu", "must not be negative");
-    }
-
-    const std::string type = gen.getChoice("type", {"channel", "tank"});
-    in.type = type == "channel" ? CaseType::channel : CaseType::tank;
-    if (in.type == CaseType::channel) {
-        parseChannel(gen, in);
-    } else {
-        parseTank(gen, in);
-    }
-
-    // Sound speed: given, or a factor times the largest wave speed (Mach 0.1 for 10).
-    if (gen.found("c0") && gen.found("soundSpeedFactor")) {
-        throw gen.error("soundSpeedFactor", "give either c0 or soundSpeedFactor, not both");
-    }
-    in.c0Given = gen.found("c0");
-    if (in.c0Given) {
-        in.c0 = positive(gen, "c0");
-        if (in.c0 < 10 * in.waveSpeed) {
-            in.warnings.push_back("c0 = " + str(in.c0) + " is below 10 times the largest wave "
-                                  "speed " + str(in.waveSpeed) + ": density errors above 1%");
-        }
-    } else {
-        in.soundSpeedFactor = positiveOrDefault(gen, "soundSpeedFactor", 10);
-        in.c0 = in.soundSpeedFactor * in.waveSpeed;
-    }
-    boundaries::HydrostaticParams fluid{in.rho0, -in.g.y(), in.c0};
-    in.channel.fluid = fluid;
-    in.tank.fluid = fluid;
-
-    if (sphSchemes) {
-        in.hByDx = positiveOrDefault(*sphSchemes, "hByDx", 4.0 / 3.0);
-    }
+    generation::readCaseGeometry(gen, phys, sphSchemes, in);
     in.deltaT = 0.2 * in.h() / in.c0; // acoustic CFL 0.2: the solver's first step
     if (controlDict) {
-        const std::string f =
-            controlDict->getChoiceOrDefault("writeFormat", {"ascii", "binary"}, "ascii");
-        in.format = f == "binary" ? io::WriteFormat::binary : io::WriteFormat::ascii;
-        in.precision = controlDict->getOrDefault<int>("writePrecision", 6);
-        if (in.precision < 1 || in.precision > 17) {
-            throw controlDict->error("writePrecision", "must be in 1..17, found " +
-                                                           std::to_string(in.precision));
-        }
-        if (controlDict->found("deltaT")) {
-            in.deltaT = positive(*controlDict, "deltaT");
-        }
+        in.format = io::getEnumOrDefault<io::WriteFormat>(
+            *controlDict, "writeFormat",
+            {{"ascii", io::WriteFormat::ascii}, {"binary", io::WriteFormat::binary}},
+            io::WriteFormat::ascii);
+        in.precision = io::getInRangeOrDefault(*controlDict, "writePrecision", 1, 17, 6);
+        in.deltaT = io::getGreaterThanOrDefault(*controlDict, "deltaT", 0.0, in.deltaT);
     }
     return in;
 }
 
 GenerateInput readInput(const fs::path& caseDir) {
+    // caseFile: "system/jumpGenerateDict" for the current folder, "<case>/..." otherwise.
     const Dictionary gen = Dictionary::read(caseFile(caseDir, "system/jumpGenerateDict"));
     const Dictionary phys = Dictionary::read(caseFile(caseDir, "constant/physicalProperties"));
     std::unique_ptr<Dictionary> schemes, control;
@@ -290,27 +55,13 @@ GenerateInput readInput(const fs::path& caseDir) {
     return parseInput(gen, phys, schemes.get(), control.get());
 }
 
-ChannelHydraulics channelHydraulics(const GenerateInput& in) {
-    const auto& c = in.channel;
-    const Scalar g = -in.g.y();
-    ChannelHydraulics hy;
-    hy.fr1 = boundaries::froudeNumber(c.upstream.velocity, c.upstream.depth, g);
-    hy.belangerDepth = boundaries::belangerDepth(c.upstream.depth, c.upstream.velocity, g);
-    hy.continuityDepth = c.upstream.depth * c.upstream.velocity / c.downstream.velocity;
-    hy.relativeDifference =
-        std::abs(hy.belangerDepth - hy.continuityDepth) / hy.belangerDepth;
-    return hy;
-}
-
-ParticleSet generate(const GenerateInput& in) {
-    return in.type == CaseType::channel ? boundaries::generateChannel(in.channel)
-                                        : boundaries::generateTank(in.tank);
-}
-
 namespace {
 
 std::string vec(const Vector2& v) {
-    return "(" + formatNumber(v.x()) + " " + formatNumber(v.y()) + ")";
+    // append, not an operator+ chain: GCC 12 -O3 warns -Wrestrict falsely on that.
+    std::string s = "(";
+    s.append(formatNumber(v.x())).append(" ").append(formatNumber(v.y())).append(")");
+    return s;
 }
 
 /// Lengths made by arithmetic on dx (box corners, buffer ends): 15 digits, so that
@@ -327,14 +78,14 @@ std::string lenVec(const Vector2& v) {
     return os.str();
 }
 
-Dictionary stateDict(const boundaries::FlowState& s) {
+Dictionary stateDict(const generation::FlowState& s) {
     Dictionary d;
     d.set("depth", formatNumber(s.depth));
     d.set("velocity", formatNumber(s.velocity));
     return d;
 }
 
-Dictionary boxDict(const boundaries::Box& b) {
+Dictionary boxDict(const generation::Box& b) {
     Dictionary d;
     d.set("min", lenVec(b.min));
     d.set("max", lenVec(b.max));
@@ -357,7 +108,7 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
         const auto& c = in.channel;
         d.set("length", len(c.length));
         d.set("jumpPosition", formatNumber(c.jumpPosition));
-        d.setDict("domain", boxDict(boundaries::channelDomain(c, in.channelHeight)));
+        d.setDict("domain", boxDict(generation::channelDomain(c, in.channelHeight)));
         Dictionary inflow;
         inflow.set("xStart", len(-c.inflowLayers * c.dx));
         inflow.set("xEnd", "0");
@@ -389,7 +140,7 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
             col.set("depth", formatNumber(t.column->depth));
             d.setDict("column", col);
         }
-        d.setDict("domain", boxDict(boundaries::tankDomain(t)));
+        d.setDict("domain", boxDict(generation::tankDomain(t)));
     }
     Dictionary counts;
     for (ParticleKind k : {ParticleKind::wall, ParticleKind::inlet, ParticleKind::fluid,
@@ -470,9 +221,9 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps) {
            << " m\n"
            << "Continuity depth h1 U1 / U2 = " << hy.continuityDepth << " m\n";
         if (hy.relativeDifference > 0.02) {
-            warnings.push_back("Belanger depth " + str(hy.belangerDepth) +
-                               " m and continuity depth " + str(hy.continuityDepth) +
-                               " m differ by " + str(100 * hy.relativeDifference) +
+            warnings.push_back("Belanger depth " + io::showValue(hy.belangerDepth) +
+                               " m and continuity depth " + io::showValue(hy.continuityDepth) +
+                               " m differ by " + io::showValue(100 * hy.relativeDifference) +
                                "%: the downstream state does not match the jump");
         }
     }

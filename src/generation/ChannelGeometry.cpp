@@ -1,4 +1,4 @@
-#include "boundaries/ChannelGeometry.hpp"
+#include "generation/ChannelGeometry.hpp"
 
 #include "core/Error.hpp"
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-namespace wcsph::boundaries {
+namespace wcsph::generation {
 
 namespace {
 
@@ -249,4 +249,4 @@ Box tankDomain(const TankSpec& s) {
     return box;
 }
 
-} // namespace wcsph::boundaries
+} // namespace wcsph::generation

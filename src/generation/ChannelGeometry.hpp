@@ -23,61 +23,12 @@
 ///   clipped at 0 above the surface; rho = rho0 + p / c0^2; mass = rho dx^2 (per unit width).
 ///   Velocities of ghosts are zero (the solver overwrites them).
 /// - ids 0..N-1 in the order walls, inlet, fluid, outlet.
-/// No dictionary here: jumpGenerate parses system/jumpGenerateDict into these specs.
+/// No dictionary here: generation/CaseGeometry reads system/jumpGenerateDict into the specs.
 
-#include "core/Types.hpp"
+#include "generation/GeometrySpecs.hpp"
 #include "particles/ParticleSet.hpp"
 
-#include <optional>
-
-namespace wcsph::boundaries {
-
-/// A uniform open-channel state: depth [m] and horizontal velocity [m/s].
-struct FlowState {
-    Scalar depth = 0;
-    Scalar velocity = 0;
-};
-
-/// Fluid and EOS constants shared by both generators.
-struct HydrostaticParams {
-    Scalar rho0 = 1000; ///< reference density [kg/m3]
-    Scalar g = 9.81;    ///< |g| [m/s2], gravity along -y
-    Scalar c0 = 10;     ///< numerical sound speed [m/s]
-};
-
-struct ChannelSpec {
-    Scalar dx = 0.001;        ///< lattice spacing [m]
-    Scalar length = 1.4;      ///< fluid domain length L [m]; rounded to a whole number of dx
-    Scalar jumpPosition = 0.7; ///< x of the initial depth step [m]
-    FlowState upstream;       ///< (h1, U1), also the inflow buffer state
-    FlowState downstream;     ///< (h2, U2), also the outflow buffer state
-    int nWallLayers = 4;
-    int inflowLayers = 4;
-    int outflowLayers = 4;
-    HydrostaticParams fluid;
-};
-
-/// A column of still water held at x < length at the start of a dam-break run.
-struct DamColumn {
-    Scalar length = 0; ///< [m], measured from the left wall
-    Scalar depth = 0;  ///< h0 [m]
-};
-
-struct TankSpec {
-    Scalar dx = 0.0025;   ///< lattice spacing [m]
-    Scalar length = 0.2;  ///< inner length L [m]; rounded to a whole number of dx
-    Scalar depth = 0.1;   ///< still-water depth H (h1 of a dam break) [m]
-    Scalar wallHeight = 0; ///< side-wall height [m]; <= 0: defaultWallHeight()
-    std::optional<DamColumn> column;
-    int nWallLayers = 4;
-    HydrostaticParams fluid;
-};
-
-/// An axis-aligned box [min, max].
-struct Box {
-    Vector2 min = Vector2::Zero();
-    Vector2 max = Vector2::Zero();
-};
+namespace wcsph::generation {
 
 // ---- lattice helpers ----
 
@@ -111,4 +62,4 @@ ParticleSet generateTank(const TankSpec& spec);
 Box channelDomain(const ChannelSpec& spec, Scalar top);
 Box tankDomain(const TankSpec& spec);
 
-} // namespace wcsph::boundaries
+} // namespace wcsph::generation

@@ -1,0 +1,59 @@
+#pragma once
+/// \file CaseGeometry.hpp
+/// \brief A generated case as read from system/jumpGenerateDict, constant/physicalProperties
+/// and (optionally) system/sphSchemes: the channel or tank spec, the fluid constants and the
+/// sound speed, validated. Every user error is a wcsph::InputError naming the file, the line
+/// and the keyword; what is odd but allowed goes to 'warnings'.
+
+#include "generation/GeometrySpecs.hpp"
+#include "io/dictionary/Dictionary.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <string>
+#include <vector>
+
+namespace wcsph::generation {
+
+enum class CaseType { channel, tank };
+
+struct CaseGeometry {
+    CaseType type = CaseType::channel;
+    ChannelSpec channel;      ///< type channel
+    TankSpec tank;            ///< type tank
+    Scalar channelHeight = 0; ///< channel top for the cell grid [m]
+    Scalar lengthGiven = 0;   ///< length as written (before rounding to dx)
+    bool downstreamDepthGiven = false;
+    bool downstreamVelocityGiven = false;
+
+    Vector2 g = Vector2(0, -9.81);
+    Scalar rho0 = 1000;
+    bool c0Given = false;
+    Scalar soundSpeedFactor = 10;
+    Scalar waveSpeed = 0; ///< the largest wave speed c0 was derived from [m/s]
+    Scalar c0 = 0;
+    Scalar hByDx = 4.0 / 3.0;
+
+    Scalar dx() const { return type == CaseType::channel ? channel.dx : tank.dx; }
+    Scalar h() const { return hByDx * dx(); }
+    /// Messages for the '--> wcsph Warning :' lines of the summary.
+    std::vector<std::string> warnings;
+};
+
+/// Hydraulics of a channel case, as printed and written to particleProperties.
+struct ChannelHydraulics {
+    Scalar fr1 = 0;                ///< U1 / sqrt(g h1)
+    Scalar belangerDepth = 0;      ///< h1/2 (sqrt(1 + 8 Fr1^2) - 1)
+    Scalar continuityDepth = 0;    ///< h1 U1 / U2
+    Scalar relativeDifference = 0; ///< |Belanger - continuity| / Belanger
+};
+
+/// Read the geometry into 'out' (sphSchemes may be null: hByDx 4/3).
+void readCaseGeometry(const io::Dictionary& generateDict, const io::Dictionary& physical,
+                      const io::Dictionary* sphSchemes, CaseGeometry& out);
+
+ChannelHydraulics channelHydraulics(const CaseGeometry& geometry);
+
+/// The particles of the case (walls, inlet, fluid, outlet; ids 0..N-1 in that order).
+ParticleSet generate(const CaseGeometry& geometry);
+
+} // namespace wcsph::generation

@@ -1,0 +1,60 @@
+#pragma once
+/// \file GeometrySpecs.hpp
+/// \brief The plain specs of the generated cases (a channel, a tank with an optional
+/// dam-break column) and the box of the solver's cell grid. Lengths [m], velocities [m/s].
+
+#include "core/Types.hpp"
+
+#include <optional>
+
+namespace wcsph::generation {
+
+
+/// A uniform open-channel state: depth [m] and horizontal velocity [m/s].
+struct FlowState {
+    Scalar depth = 0;
+    Scalar velocity = 0;
+};
+
+/// Fluid and EOS constants shared by both generators.
+struct HydrostaticParams {
+    Scalar rho0 = 1000; ///< reference density [kg/m3]
+    Scalar g = 9.81;    ///< |g| [m/s2], gravity along -y
+    Scalar c0 = 10;     ///< numerical sound speed [m/s]
+};
+
+struct ChannelSpec {
+    Scalar dx = 0.001;        ///< lattice spacing [m]
+    Scalar length = 1.4;      ///< fluid domain length L [m]; rounded to a whole number of dx
+    Scalar jumpPosition = 0.7; ///< x of the initial depth step [m]
+    FlowState upstream;       ///< (h1, U1), also the inflow buffer state
+    FlowState downstream;     ///< (h2, U2), also the outflow buffer state
+    int nWallLayers = 4;
+    int inflowLayers = 4;
+    int outflowLayers = 4;
+    HydrostaticParams fluid;
+};
+
+/// A column of still water held at x < length at the start of a dam-break run.
+struct DamColumn {
+    Scalar length = 0; ///< [m], measured from the left wall
+    Scalar depth = 0;  ///< h0 [m]
+};
+
+struct TankSpec {
+    Scalar dx = 0.0025;   ///< lattice spacing [m]
+    Scalar length = 0.2;  ///< inner length L [m]; rounded to a whole number of dx
+    Scalar depth = 0.1;   ///< still-water depth H (h1 of a dam break) [m]
+    Scalar wallHeight = 0; ///< side-wall height [m]; <= 0: defaultWallHeight()
+    std::optional<DamColumn> column;
+    int nWallLayers = 4;
+    HydrostaticParams fluid;
+};
+
+/// An axis-aligned box [min, max].
+struct Box {
+    Vector2 min = Vector2::Zero();
+    Vector2 max = Vector2::Zero();
+};
+
+} // namespace wcsph::generation
