@@ -9,13 +9,6 @@
 
 namespace wcsph::generation {
 
-
-/// A uniform open-channel state: depth [m] and horizontal velocity [m/s].
-struct FlowState {
-    Scalar depth = 0;
-    Scalar velocity = 0;
-};
-
 /// Fluid and EOS constants shared by both generators.
 struct HydrostaticParams {
     Scalar rho0 = 1000; ///< reference density [kg/m3]
@@ -23,6 +16,13 @@ struct HydrostaticParams {
     Scalar c0 = 10;     ///< numerical sound speed [m/s]
 };
 
+/// A uniform open-channel state: depth [m] and horizontal velocity [m/s].
+struct FlowState {
+    Scalar depth = 0;
+    Scalar velocity = 0;
+};
+
+/// A flat open channel: bed, inflow buffer, fluid in two states, outflow buffer.
 struct ChannelSpec {
     Scalar dx = 0.001;        ///< lattice spacing [m]
     Scalar length = 1.4;      ///< fluid domain length L [m]; rounded to a whole number of dx

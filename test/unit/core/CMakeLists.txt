@@ -1,1 +1,1 @@
-wcsph_add_unit_test(coreTest ArgsTest.cpp LIBS wcsph_core)
+wcsph_add_unit_test(coreTest ArgsTest.cpp ApplicationTest.cpp LIBS wcsph_core)

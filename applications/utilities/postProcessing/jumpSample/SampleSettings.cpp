@@ -1,6 +1,8 @@
 #include "SampleSettings.hpp"
 
+#include "core/Args.hpp"
 #include "core/Error.hpp"
+#include "io/dictionary/DictionaryChecks.hpp"
 #include "sampling/Hydraulics.hpp"
 
 #include <algorithm>
@@ -10,6 +12,11 @@ namespace wcsph::jumpSample {
 
 namespace fs = std::filesystem;
 using io::Dictionary;
+using io::getAtLeastOrDefault;
+using io::getEnumOrDefault;
+using io::getPositive;
+using io::getPositiveOrDefault;
+using io::showValue;
 
 const char* reportName(ReportType t) {
     switch (t) {
@@ -32,15 +39,6 @@ const std::vector<std::string>& topLevelKeys() {
 
 namespace {
 
-/// A positive number (error names the entry otherwise).
-Scalar positive(const Dictionary& d, const std::string& key, Scalar deflt) {
-    const Scalar v = d.getOrDefault<Scalar>(key, deflt);
-    if (!(v > 0)) {
-        throw d.error(key, "must be positive, found " + std::to_string(v));
-    }
-    return v;
-}
-
 /// from/to of a range sub-dictionary, checked to be increasing.
 sampling::XRange range(const Dictionary& parent, const std::string& key,
                        sampling::XRange deflt) {
@@ -56,8 +54,8 @@ sampling::XRange range(const Dictionary& parent, const std::string& key,
                        d.getOrDefault<Scalar>("to", deflt.to)};
     if (!(r.to > r.from)) {
         throw d.error(d.found("to") ? "to" : "from", "the range must have to > from (from " +
-                                                         std::to_string(r.from) + ", to " +
-                                                         std::to_string(r.to) + ")");
+                                                         showValue(r.from) + ", to " +
+                                                         showValue(r.to) + ")");
     }
     return r;
 }
@@ -102,7 +100,7 @@ Averaging parseAveraging(const Dictionary& dict, ReportType type) {
         a.mode = Averaging::Mode::lastFraction;
         a.fraction = d.getOrDefault<Scalar>("lastFraction", 0.25);
         if (!(a.fraction > 0 && a.fraction <= 1)) {
-            throw d.error("lastFraction", "must be in (0, 1], found " + std::to_string(a.fraction));
+            throw d.error("lastFraction", "must be in (0, 1], found " + showValue(a.fraction));
         }
     }
     return a;
@@ -116,13 +114,13 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
 
     // ---- the case, as jumpGenerate described it ----
     s.caseType = props.getChoice("type", {"channel", "tank"});
-    s.dx = positive(props, "dx", 0);
-    s.rho0 = positive(props, "rho0", 1000);
+    s.dx = getPositive<Scalar>(props, "dx");
+    s.rho0 = getPositiveOrDefault<Scalar>(props, "rho0", 1000);
     s.g = props.get<Vector2>("g").norm();
     if (!(s.g > 0)) {
         throw props.error("g", "gravity must not be zero");
     }
-    s.length = positive(props, "length", 0);
+    s.length = getPositive<Scalar>(props, "length");
     s.yMax = props.found("domain") ? props.subDict("domain").get<Vector2>("max").y() : 1.0;
     if (props.found("particles")) {
         const Dictionary& c = props.subDict("particles");
@@ -134,17 +132,17 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
     const ReportType deflt = s.caseType == "channel" ? ReportType::jump
                              : column                ? ReportType::damBreak
                                                      : ReportType::tank;
-    const std::string type = dict.getChoiceOrDefault("report", {"jump", "tank", "damBreak"},
-                                                     reportName(deflt));
-    s.type = type == "jump" ? ReportType::jump
-             : type == "tank" ? ReportType::tank
-                              : ReportType::damBreak;
+    s.type = getEnumOrDefault<ReportType>(dict, "report",
+                                          {{"jump", ReportType::jump},
+                                           {"tank", ReportType::tank},
+                                           {"damBreak", ReportType::damBreak}},
+                                          deflt);
     if (s.type == ReportType::jump && s.caseType != "channel") {
         throw dict.error("report", "'jump' needs a channel case; " +
                                        props.fileName() + " says type " + s.caseType);
     }
     if (s.type != ReportType::jump && s.caseType != "tank") {
-        throw dict.error("report", std::string("'") + type + "' needs a tank case; " +
+        throw dict.error("report", std::string("'") + reportName(s.type) + "' needs a tank case; " +
                                        props.fileName() + " says type " + s.caseType);
     }
 
@@ -158,7 +156,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
     if (!(s.profileTo > s.profileFrom)) {
         throw profile.error("to", "must be greater than from");
     }
-    s.profileSpacing = positive(profile, "spacing", s.dx);
+    s.profileSpacing = getPositiveOrDefault<Scalar>(profile, "spacing", s.dx);
     s.surface.dx = s.dx;
     s.surface.bedY = 0;
     s.surface.yMax = s.yMax;
@@ -182,9 +180,9 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
     }
     for (Scalar x : s.sections) {
         if (x < 0 || x > s.length) {
-            throw dict.error("sections", "probe x = " + std::to_string(x) +
+            throw dict.error("sections", "probe x = " + showValue(x) +
                                              " lies outside the fluid domain [0, " +
-                                             std::to_string(s.length) + "]");
+                                             showValue(s.length) + "]");
         }
     }
 
@@ -196,10 +194,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         plots.checkKeys({"enabled", "fields", "profiles"});
         s.plots.enabled = plots.getOrDefault<bool>("enabled", true);
         s.plots.fieldTimes = plots.getOrDefault<std::vector<Scalar>>("fields", {});
-        s.plots.profiles = plots.getOrDefault<int>("profiles", 3);
-        if (s.plots.profiles < 1) {
-            throw plots.error("profiles", "must be at least 1");
-        }
+        s.plots.profiles = getAtLeastOrDefault(plots, "profiles", 1, 3);
     }
 
     // ---- the report's own settings: only the block of the chosen report is allowed ----
@@ -218,10 +213,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
                                                            ? props.subDict("inflow")
                                                                  .get<Scalar>("depth")
                                                            : 4 * s.dx);
-    const Scalar smoothing = profile.getOrDefault<Scalar>("smoothing", smoothingDefault);
-    if (smoothing < 0) {
-        throw profile.error("smoothing", "must not be negative");
-    }
+    const Scalar smoothing = getAtLeastOrDefault(profile, "smoothing", 0.0, smoothingDefault);
 
     if (s.type == ReportType::jump) {
         auto& j = s.jump;
@@ -241,7 +233,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
 
         const Dictionary discharge = dict.subDictOrEmpty("discharge");
         discharge.checkKeys({"inflow", "outflow", "width"});
-        s.sectionWidth = positive(discharge, "width", 10 * s.dx);
+        s.sectionWidth = getPositiveOrDefault<Scalar>(discharge, "width", 10 * s.dx);
         s.inflowSection = discharge.getOrDefault<Scalar>("inflow", 10 * s.dx);
         s.outflowSection = discharge.getOrDefault<Scalar>("outflow", s.length - 10 * s.dx);
         for (const char* key : {"inflow", "outflow"}) {
@@ -260,8 +252,9 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         // Undular below Fr1 = 1.7 (the Chow/USBR classification, doc/physics notes 6.1).
         j.undular = jt == "undular" || (jt == "auto" && fr1 < 1.7);
         j.toeSearchFrom = jd.getOrDefault<Scalar>("toeSearchFrom", 0);
-        j.crestProminence = positive(jd, "crestProminence", 0.25 * std::abs(j.h2 - j.h1));
-        j.rollerLevel = positive(jd, "rollerLevel", 0.95);
+        j.crestProminence =
+            getPositiveOrDefault<Scalar>(jd, "crestProminence", 0.25 * std::abs(j.h2 - j.h1));
+        j.rollerLevel = getPositiveOrDefault<Scalar>(jd, "rollerLevel", 0.95);
     } else if (s.type == ReportType::damBreak) {
         auto& b = s.damBreak;
         const Dictionary bd = dict.subDictOrEmpty("damBreak");
@@ -270,14 +263,14 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         const auto need = [&](const std::string& key, const Dictionary& from,
                               const std::string& fromKey) {
             if (bd.found(key)) {
-                return positive(bd, key, 0);
+                return getPositive<Scalar>(bd, key);
             }
             if (!from.found(fromKey)) {
                 throw bd.error(key, "not given, and " + props.fileName() + " has no " +
                                         (from.scope().empty() ? "" : from.scope() + ".") +
                                         fromKey);
             }
-            return positive(from, fromKey, 0);
+            return getPositive<Scalar>(from, fromKey);
         };
         b.h0 = need("h0", col, "depth");
         b.h1 = need("h1", props, "depth");
@@ -286,7 +279,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
             throw bd.error(bd.found("h0") ? "h0" : "h1", "a dam break needs h0 > h1");
         }
         b.g = s.g;
-        b.behindFrom = positive(bd, "behindFrom", 0.25);
+        b.behindFrom = getPositiveOrDefault<Scalar>(bd, "behindFrom", 0.25);
         b.behindTo = bd.getOrDefault<Scalar>("behindTo", 0.05);
         if (!(b.behindFrom > b.behindTo) || b.behindTo < 0) {
             throw bd.error("behindTo", "needs behindFrom > behindTo >= 0");
@@ -296,7 +289,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         auto& t = s.tank;
         const Dictionary td = dict.subDictOrEmpty("tank");
         td.checkKeys({"depth", "margin"});
-        t.depth = td.found("depth") ? positive(td, "depth", 0) : positive(props, "depth", 0);
+        t.depth = getPositive<Scalar>(td.found("depth") ? td : props, "depth");
         t.length = s.length;
         t.rho0 = s.rho0;
         t.g = s.g;
@@ -309,13 +302,13 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
 }
 
 SampleSettings readSettings(const fs::path& caseDir) {
-    const fs::path propsFile = caseDir / "constant" / "particleProperties";
+    const fs::path propsFile = caseFile(caseDir, "constant/particleProperties");
     if (!fs::exists(propsFile)) {
         throw InputError(propsFile.string(), 0, "",
                          "not found: run jumpGenerate first (it writes this file)");
     }
     const Dictionary props = Dictionary::read(propsFile);
-    const fs::path dictFile = caseDir / "system" / "jumpSampleDict";
+    const fs::path dictFile = caseFile(caseDir, "system/jumpSampleDict");
     const Dictionary dict =
         fs::exists(dictFile) ? Dictionary::read(dictFile) : Dictionary(dictFile.string());
     return parseSettings(dict, props);

@@ -22,6 +22,11 @@ using namespace wcsph;
 
 namespace {
 
+const char* const description =
+    "Write the particles of each selected time folder as XML VTK PolyData "
+    "(VTK/particles_<index>.vtp,\nappended binary, one vertex per particle) and the "
+    "collection VTK/particles.pvd for ParaView.";
+
 struct TimeEntry {
     double value; ///< exact value (uniform/time) or the folder name's value
     std::string name;
@@ -106,10 +111,7 @@ int convert(const Args& args) {
 } // namespace
 
 int main(int argc, char** argv) {
-    Application app(argc, argv, "particlesToVTK",
-                    "Write the particles of each selected time folder as XML VTK PolyData "
-                    "(VTK/particles_<index>.vtp,\nappended binary, one vertex per particle) and "
-                    "the collection VTK/particles.pvd for ParaView.");
+    Application app(argc, argv, "particlesToVTK", description);
     app.args().addTimeOptions();
     return app.run(convert);
 }
