@@ -13,9 +13,11 @@ using io::Dictionary;
 using io::getAtLeastOrDefault;
 using io::getGreaterThan;
 using io::getGreaterThanOrDefault;
-using io::showValue;
 
 namespace {
+
+/// A number in a message (6 significant digits).
+std::string str(Scalar v) { return io::showValue(v); }
 
 /// Above this the tool refuses: a typo in dx (1e-5 for 1e-3) would otherwise fill the memory.
 constexpr double maxParticles = 5e7;
@@ -23,7 +25,7 @@ constexpr double maxParticles = 5e7;
 /// A depth must hold at least one lattice row: (0 + 0.5) dx < depth.
 void checkRows(const Dictionary& d, const std::string& key, Scalar depth, Scalar dx) {
     if (latticeRows(depth, dx) < 1) {
-        throw d.error(key, "depth " + showValue(depth) + " holds no particle row at dx = " + showValue(dx) +
+        throw d.error(key, "depth " + str(depth) + " holds no particle row at dx = " + str(dx) +
                                " (it must exceed dx/2)");
     }
 }
@@ -43,8 +45,8 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     const int nx = latticeColumns(in.lengthGiven, c.dx);
     c.length = wholeLength(in.lengthGiven, nx, c.dx);
     if (c.length != in.lengthGiven) {
-        in.warnings.push_back("length " + showValue(in.lengthGiven) + " is not a whole number of dx = " +
-                              showValue(c.dx) + ": using " + showValue(c.length));
+        in.warnings.push_back("length " + str(in.lengthGiven) + " is not a whole number of dx = " +
+                              str(c.dx) + ": using " + str(c.length));
     }
 
     const Dictionary& up = d.subDict("upstream");
@@ -71,15 +73,15 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     if (d.found("height")) {
         in.channelHeight = getGreaterThan(d, "height", 0.0);
         if (c.upstream.depth >= in.channelHeight) {
-            throw up.error("depth", "upstream depth " + showValue(c.upstream.depth) +
+            throw up.error("depth", "upstream depth " + str(c.upstream.depth) +
                                         " must be below the channel height " +
-                                        showValue(in.channelHeight));
+                                        str(in.channelHeight));
         }
         if (c.downstream.depth >= in.channelHeight) {
             throw (in.downstreamDepthGiven ? down : d)
                 .error(in.downstreamDepthGiven ? "depth" : "height",
-                       "downstream depth " + showValue(c.downstream.depth) +
-                           " must be below the channel height " + showValue(in.channelHeight));
+                       "downstream depth " + str(c.downstream.depth) +
+                           " must be below the channel height " + str(in.channelHeight));
         }
     } else {
         in.channelHeight = 3 * hMax;
@@ -87,8 +89,8 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
 
     c.jumpPosition = d.found("jumpPosition") ? d.get<Scalar>("jumpPosition") : 0.5 * c.length;
     if (!(c.jumpPosition > 0 && c.jumpPosition < c.length)) {
-        throw d.error("jumpPosition", "must lie inside the flume (0, " + showValue(c.length) +
-                                          "), found " + showValue(c.jumpPosition));
+        throw d.error("jumpPosition", "must lie inside the flume (0, " + str(c.length) +
+                                          "), found " + str(c.jumpPosition));
     }
     const Dictionary inflow = d.subDictOrEmpty("inflow");
     inflow.checkKeys({"layers"});
@@ -101,16 +103,16 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
         (nx + c.inflowLayers + c.outflowLayers + 2.0 * c.nWallLayers) *
         (c.nWallLayers + hMax / c.dx);
     if (estimate > maxParticles) {
-        throw d.error("dx", "dx = " + showValue(c.dx) + " over a length of " + showValue(in.lengthGiven) +
-                                " m and a depth of " + showValue(hMax) + " m gives about " +
-                                showValue(estimate) + " particles, more than the limit " +
-                                showValue(maxParticles) + " (check dx and length)");
+        throw d.error("dx", "dx = " + str(c.dx) + " over a length of " + str(in.lengthGiven) +
+                                " m and a depth of " + str(hMax) + " m gives about " +
+                                str(estimate) + " particles, more than the limit " +
+                                str(maxParticles) + " (check dx and length)");
     }
 
     in.waveSpeed = channelWaveSpeed(c.upstream, c.downstream, g);
     const Scalar fr1 = froudeNumber(c.upstream.velocity, c.upstream.depth, g);
     if (fr1 <= 1) {
-        in.warnings.push_back("upstream Froude number " + showValue(fr1) +
+        in.warnings.push_back("upstream Froude number " + str(fr1) +
                               " <= 1: the inflow is not supercritical, no jump can form");
     }
 }
@@ -125,8 +127,8 @@ void parseTank(const Dictionary& d, CaseGeometry& in) {
     const int nx = latticeColumns(in.lengthGiven, t.dx);
     t.length = wholeLength(in.lengthGiven, nx, t.dx);
     if (t.length != in.lengthGiven) {
-        in.warnings.push_back("length " + showValue(in.lengthGiven) + " is not a whole number of dx = " +
-                              showValue(t.dx) + ": using " + showValue(t.length));
+        in.warnings.push_back("length " + str(in.lengthGiven) + " is not a whole number of dx = " +
+                              str(t.dx) + ": using " + str(t.length));
     }
     t.depth = getGreaterThan(d, "depth", 0.0);
     checkRows(d, "depth", t.depth, t.dx);
@@ -138,7 +140,7 @@ void parseTank(const Dictionary& d, CaseGeometry& in) {
         c.depth = getGreaterThan(col, "depth", 0.0);
         if (c.length >= t.length) {
             throw col.error("length", "the column must end inside the tank (length < " +
-                                          showValue(t.length) + "), found " + showValue(c.length));
+                                          str(t.length) + "), found " + str(c.length));
         }
         checkRows(col, "depth", c.depth, t.dx);
         t.column = c;
@@ -149,8 +151,8 @@ void parseTank(const Dictionary& d, CaseGeometry& in) {
     if (d.found("wallHeight")) {
         t.wallHeight = getGreaterThan(d, "wallHeight", 0.0);
         if (hMax >= t.wallHeight) {
-            throw d.error("wallHeight", "must be above the water depth " + showValue(hMax) +
-                                            ", found " + showValue(t.wallHeight));
+            throw d.error("wallHeight", "must be above the water depth " + str(hMax) +
+                                            ", found " + str(t.wallHeight));
         }
     } else {
         t.wallHeight = defaultWallHeight(t);
@@ -158,10 +160,10 @@ void parseTank(const Dictionary& d, CaseGeometry& in) {
     const double estimate =
         (nx + 2.0 * t.nWallLayers) * (t.nWallLayers + t.wallHeight / t.dx);
     if (estimate > maxParticles) {
-        throw d.error("dx", "dx = " + showValue(t.dx) + " over a length of " + showValue(in.lengthGiven) +
-                                " m and walls " + showValue(t.wallHeight) + " m high gives about " +
-                                showValue(estimate) + " particles, more than the limit " +
-                                showValue(maxParticles) + " (check dx and length)");
+        throw d.error("dx", "dx = " + str(t.dx) + " over a length of " + str(in.lengthGiven) +
+                                " m and walls " + str(t.wallHeight) + " m high gives about " +
+                                str(estimate) + " particles, more than the limit " +
+                                str(maxParticles) + " (check dx and length)");
     }
     in.waveSpeed = tankWaveSpeed(t.depth, t.column, -in.g.y());
 }
@@ -177,10 +179,10 @@ void readCaseGeometry(const Dictionary& gen, const Dictionary& phys,
     in.g = phys.get<Vector2>("g");
     if (!(in.g.y() < 0) || !in.g.allFinite()) {
         throw phys.error("g", "gravity must point down the y axis (bed at y = 0), e.g. "
-                              "(0 -9.81), found (" + showValue(in.g.x()) + " " + showValue(in.g.y()) + ")");
+                              "(0 -9.81), found (" + str(in.g.x()) + " " + str(in.g.y()) + ")");
     }
     if (in.g.x() != 0) {
-        in.warnings.push_back("g has an x component " + showValue(in.g.x()) +
+        in.warnings.push_back("g has an x component " + str(in.g.x()) +
                               ": the initial state is hydrostatic along y only");
     }
     if (phys.found("nu") && !(phys.get<Scalar>("nu") >= 0)) {
@@ -203,8 +205,8 @@ void readCaseGeometry(const Dictionary& gen, const Dictionary& phys,
     if (in.c0Given) {
         in.c0 = getGreaterThan(gen, "c0", 0.0);
         if (in.c0 < 10 * in.waveSpeed) {
-            in.warnings.push_back("c0 = " + showValue(in.c0) + " is below 10 times the largest wave "
-                                  "speed " + showValue(in.waveSpeed) + ": density errors above 1%");
+            in.warnings.push_back("c0 = " + str(in.c0) + " is below 10 times the largest wave "
+                                  "speed " + str(in.waveSpeed) + ": density errors above 1%");
         }
     } else {
         in.soundSpeedFactor = getGreaterThanOrDefault(gen, "soundSpeedFactor", 0.0, 10.0);

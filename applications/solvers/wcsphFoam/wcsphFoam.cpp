@@ -45,8 +45,8 @@ int solve(const Args& args) {
             output.printSignal(sig);
             runTime.requestWriteNow();
         }
-        const Scalar dtStable = output.failSafe([&] { return scheme.stableDeltaT(runTime.value()); });
-        const Scalar dt = runTime.adjustDeltaT(dtStable);
+        const Scalar dt = runTime.adjustDeltaT(
+            output.failSafe([&] { return scheme.stableDeltaT(runTime.value()); }));
         scheme.step(dt);
         runTime.advance(dt);
         output.stepDone(dt, scheme);

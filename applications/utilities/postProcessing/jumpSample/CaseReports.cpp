@@ -201,8 +201,8 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
                 number(0.01 * jp.U1) + " m/s" + (jr.toeFit.valid() ? "" : " (fewer than 2 toes)"));
     r.check("outflow discharge within 2% of h1 U1", within(jr.qOut, q1, 0.02),
             compare(jr.qOut, q1, "m2/s"));
-    const bool noneLost = belowBed == 0 && (!bLast || (backflow == 0 && (!std::isfinite(unaccounted) ||
-                                                                         unaccounted == 0)));
+    const bool noneUnaccounted = !std::isfinite(unaccounted) || unaccounted == 0;
+    const bool noneLost = belowBed == 0 && (!bLast || (backflow == 0 && noneUnaccounted));
     r.check("no particle lost (wall, inlet)", noneLost,
             "backflow " + number(backflow) + ", below bed " + std::to_string(belowBed) +
                 ", unaccounted " + number(unaccounted) +

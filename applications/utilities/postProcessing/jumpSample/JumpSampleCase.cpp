@@ -54,7 +54,8 @@ std::size_t countNonWall(const ParticleSet& ps) {
     return ps.size() - ps.count(ParticleKind::wall);
 }
 
-void writeSurface(PendingFiles& out, const fs::path& file, const sampling::DepthProfile& p, Scalar t) {
+void writeSurface(PendingFiles& out, const fs::path& file, const sampling::DepthProfile& p,
+                  Scalar t) {
     std::ostringstream os;
     os << "# Free-surface depth at t = " << fmt(t) << " s (0.5 level of the kernel fluid "
        << "fraction; jumpSample)\n# x [m]  h [m]\n";
