@@ -138,8 +138,8 @@ runCase() {
     done < "$src/expected"
     local fatal
     fatal="$(grep -c 'FATAL' "$work/stderr")"
-    # One message: a FATAL block from the error handler of main(), or none for the usage
-    # errors of the option parser (bad -time range, unknown option).
+    # One message: the FATAL block of the application runner (core/Application), which
+    # argument errors (bad -time range, unknown option) get too.
     [ "$fatal" -le 1 ] || problems+=("$fatal FATAL messages on stderr (expected one message)")
     if grep -Eiq 'internal|AddressSanitizer|LeakSanitizer|runtime error:|Segmentation|terminate called|core dumped' \
         "$work/stderr" "$work/stdout"; then
