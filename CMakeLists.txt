@@ -44,6 +44,7 @@ include(cmake/WcsphLibrary.cmake)
 
 # Libraries, in dependency order (see doc/architecture.md).
 add_subdirectory(src/core)
+add_subdirectory(src/io/format)
 add_subdirectory(src/io/dictionary)
 add_subdirectory(src/io/case)
 add_subdirectory(src/particles)

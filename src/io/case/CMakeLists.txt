@@ -1,1 +1,1 @@
-wcsph_library(wcsph_case DEPS wcsph_dictionary Boost::filesystem)
+wcsph_library(wcsph_case DEPS wcsph_format wcsph_dictionary Boost::filesystem)

@@ -25,7 +25,19 @@ struct Item {
 std::vector<Item> splitItems(const std::vector<Token>& tokens, std::size_t begin,
                              std::size_t end);
 
+/// Convert an entry's tokens to T (the templates are in Convert.tpp).
 template <class T>
 std::string convert(const std::vector<Token>& tokens, T& out);
+
+/// The tokens of an item, or of all tokens, in quotes for a message ("nothing" if none).
+std::string found(const std::vector<Token>& tokens, const Item& item);
+std::string foundAll(const std::vector<Token>& tokens);
+/// Without a leading '+', which from_chars does not take (OpenFOAM files write 1e+06, +0.5).
+std::string strip(const std::string& s);
+std::string stringFromToken(const Token& t, std::string& out);
+/// Elements of the list item (checks the size prefix).
+std::string listElements(const std::vector<Token>& tokens, const Item& item,
+                         std::vector<Item>& elems);
+std::string vectorFromItem(const std::vector<Token>& tokens, const Item& item, Vector2& out);
 
 } // namespace wcsph::io::detail

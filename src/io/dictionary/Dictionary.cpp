@@ -1,6 +1,9 @@
+/// \file Dictionary.cpp
+/// \brief Reading a dictionary and the typed access to its entries.
+
 #include "io/dictionary/Dictionary.hpp"
 
-#include "io/dictionary/Convert.hpp"
+#include "io/dictionary/Convert.tpp"
 #include "io/dictionary/DictionaryImpl.hpp"
 
 #include <algorithm>
@@ -22,38 +25,6 @@ std::string notFound(const DictionaryImpl& impl) {
 /// The FoamFile header is kept at the top level but is not one of the user's entries.
 bool isHeader(const DictionaryImpl& impl, const std::string& key) {
     return impl.scope.empty() && key == "FoamFile";
-}
-
-std::string keyText(const std::string& key) {
-    return detail::isPlainWord(key) ? key : detail::quoteString(key);
-}
-
-void writeTree(const Tree& tree, int indent, bool top, std::string& out) {
-    const std::string pad(static_cast<std::size_t>(std::max(indent, 0)) * 4, ' ');
-    for (auto it = tree.begin(); it != tree.end(); ++it) {
-        const auto& [key, node] = *it;
-        if (top && key == "FoamFile") {
-            continue;
-        }
-        const std::string k = keyText(key);
-        if (node.data().isDict) {
-            out += pad + k + "\n" + pad + "{\n";
-            writeTree(node, indent + 1, false, out);
-            out += pad + "}\n";
-            if (std::next(it) != tree.end()) {
-                out += "\n";
-            }
-            continue;
-        }
-        const std::vector<detail::Token>& tokens = node.data().tokens;
-        out += pad + k;
-        if (!tokens.empty()) {
-            // OpenFOAM's layout: values start in column 16 (or one space after a long key).
-            out += std::string(k.size() < 15 ? 16 - k.size() : 1, ' ');
-            out += detail::joinTokens(tokens, 0, tokens.size());
-        }
-        out += ";\n";
-    }
 }
 
 std::string joinWords(const std::vector<std::string>& words) {
@@ -137,7 +108,7 @@ std::string Dictionary::raw(const std::string& key) const {
     }
     if (n->data().isDict) {
         std::string s;
-        writeTree(*n, 0, false, s);
+        detail::writeTree(*n, 0, false, s);
         return "{ " + s + "}";
     }
     return detail::joinTokens(n->data().tokens, 0, n->data().tokens.size());
@@ -232,69 +203,6 @@ std::string Dictionary::getChoiceOrDefault(const std::string& key,
                                            const std::vector<std::string>& valid,
                                            const std::string& deflt) const {
     return found(key) ? getChoice(key, valid) : deflt;
-}
-
-void Dictionary::set(const std::string& key, const std::string& value) {
-    if (key.empty()) {
-        throw InputError(impl_->file, 0, "", "empty keyword");
-    }
-    Tree node;
-    node.data().tokens = detail::parseValueText(value, impl_->file, key);
-    node.data().file = impl_->file;
-    impl_->subCache.erase(key);
-    if (Tree* old = findChild(impl_->tree, key)) {
-        old->swap(node);
-    } else {
-        impl_->tree.push_back(Tree::value_type(key, Tree()))->second.swap(node);
-    }
-}
-
-void Dictionary::setDict(const std::string& key, const Dictionary& dict) {
-    if (key.empty()) {
-        throw InputError(impl_->file, 0, "", "empty keyword");
-    }
-    Tree node = dict.impl_->tree;
-    node.data().isDict = true;
-    node.data().tokens.clear();
-    node.data().line = 0;
-    node.data().file = impl_->file;
-    impl_->subCache.erase(key);
-    if (Tree* old = findChild(impl_->tree, key)) {
-        old->swap(node);
-    } else {
-        impl_->tree.push_back(Tree::value_type(key, Tree()))->second.swap(node);
-    }
-}
-
-std::string Dictionary::toString(int indent) const {
-    std::string out;
-    writeTree(impl_->tree, indent, impl_->scope.empty(), out);
-    return out;
-}
-
-std::string foamFileHeader(const std::string& format, const std::string& cls,
-                           const std::string& location, const std::string& object) {
-    std::string s;
-    s += "/*--------------------------------*- C++ -*----------------------------------*\\\n";
-    s += "  =========                 |\n";
-    s += "  \\\\      /  F ield         | wcsphFoam: weakly-compressible SPH\n";
-    s += "   \\\\    /   O peration     | for free-surface open-channel flow\n";
-    s += "    \\\\  /    A nd           |\n";
-    s += "     \\\\/     M anipulation  |\n";
-    s += "\\*---------------------------------------------------------------------------*/\n";
-    s += "FoamFile\n{\n";
-    s += "    version     2.0;\n";
-    s += "    format      " + format + ";\n";
-    s += "    class       " + cls + ";\n";
-    if (!location.empty()) {
-        const bool quoted = location.size() >= 2 && location.front() == '"' &&
-                            location.back() == '"';
-        s += "    location    " + (quoted ? location : detail::quoteString(location)) + ";\n";
-    }
-    s += "    object      " + object + ";\n";
-    s += "}\n";
-    s += "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n";
-    return s;
 }
 
 #define WCSPH_DICTIONARY_GET(T)                                                          \

@@ -87,6 +87,14 @@ public:
     /// Parse text; fileName is used in error messages and to resolve #include.
     static Dictionary parse(const std::string& text, const std::string& fileName);
 
+    /// Parse only the FoamFile header at the start of 'text', for files whose body is not a
+    /// dictionary (field files): the same lexer and parser, stopped at the header's closing
+    /// '}' (nothing after it is read). Returns the header's entries (scope "FoamFile");
+    /// 'bodyOffset' is set to the offset just after the '}'. Throws InputError, e.g.
+    /// "0/particles/rho:10: missing FoamFile header (found '186')".
+    static Dictionary parseHeader(const std::string& text, const std::string& fileName,
+                                  std::size_t& bodyOffset);
+
     /// File the dictionary (or sub-dictionary) was read from, as given to read().
     const std::string& fileName() const;
     /// Scope of a sub-dictionary, e.g. "inlet" or "walls.bottom"; empty at top level.
@@ -140,9 +148,11 @@ private:
 
 /// Text of a FoamFile header block plus banner, for files the tools write.
 /// format: "ascii" or "binary"; cls: e.g. "dictionary", "vectorField";
-/// location: e.g. "\"0.1/particles\""; object: file name.
+/// location: e.g. "\"0.1/particles\""; object: file name; arch: e.g. "LSB;label=64;scalar=64"
+/// (written after format when not empty, as OpenFOAM does for binary files).
 std::string foamFileHeader(const std::string& format, const std::string& cls,
-                           const std::string& location, const std::string& object);
+                           const std::string& location, const std::string& object,
+                           const std::string& arch = "");
 
 /// Damerau-Levenshtein-ish edit distance, used for "did you mean" suggestions.
 std::size_t editDistance(const std::string& a, const std::string& b);

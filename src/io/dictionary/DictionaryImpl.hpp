@@ -31,13 +31,35 @@ struct Entry {
 
 using Tree = boost::property_tree::basic_ptree<std::string, Entry>;
 
-/// Child node named key, or nullptr (keys are compared literally: no path splitting).
-const Tree* findChild(const Tree& tree, const std::string& key);
-Tree* findChild(Tree& tree, const std::string& key);
+/// The path of a direct child. Keys are never split: a '.' is part of a keyword
+/// ("walls.bottom" is no path), and no keyword holds '\0' (the lexer rejects control
+/// characters, Dictionary::set rejects them in keys).
+inline Tree::path_type childPath(const std::string& key) { return Tree::path_type(key, '\0'); }
+
+/// Child node named key, or nullptr.
+inline const Tree* findChild(const Tree& tree, const std::string& key) {
+    const auto it = tree.find(key);
+    return it == tree.not_found() ? nullptr : &it->second;
+}
+inline Tree* findChild(Tree& tree, const std::string& key) {
+    const auto it = tree.find(key);
+    return it == tree.not_found() ? nullptr : &it->second;
+}
+
+/// Put 'node' under 'key' (non-empty): an entry of that name is replaced in place (an
+/// override keeps its position), else it is appended. put_child places an empty node and
+/// the content is swapped in, so a large sub-dictionary is not copied.
+inline void putChild(Tree& tree, const std::string& key, Tree&& node) {
+    tree.put_child(childPath(key), Tree()).swap(node);
+}
 
 /// Parse text into 'root' (whose data must already hold the file name). Expands macros,
 /// follows #include. Throws InputError.
 void parseInto(Tree& root, const std::string& text, const std::string& fileName);
+
+/// Append the OpenFOAM text of tree's entries to 'out', indented by 'indent' levels ('top':
+/// the FoamFile header is left out).
+void writeTree(const Tree& tree, int indent, bool top, std::string& out);
 
 /// Parse the text of a single value (for Dictionary::set); throws InputError naming 'key'.
 std::vector<Token> parseValueText(const std::string& text, const std::string& fileName,

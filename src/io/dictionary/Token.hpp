@@ -1,8 +1,7 @@
 #pragma once
 /// \file Token.hpp
-/// \brief Tokens of OpenFOAM dictionary syntax and the tokenizer (internal to the library).
+/// \brief A token of OpenFOAM dictionary syntax and how it is written (internal to the library).
 
-#include <deque>
 #include <string>
 #include <vector>
 
@@ -22,6 +21,9 @@ struct Token {
     TokenType type = TokenType::Word;
     std::string text;
     int line = 0;
+    /// Offset one past the token in the lexed text (where a reader of a non-dictionary body,
+    /// such as a field file after its FoamFile header, takes over).
+    std::size_t end = 0;
     /// For #includeFunc and similar: the rest of the line, which the parser ignores.
     std::string rest;
 
@@ -34,42 +36,20 @@ struct Token {
     std::string quoted() const;
 };
 
-/// Incremental tokenizer, so that the parser can name the keyword it is reading when a
-/// token is malformed. Comments are skipped; #includeFunc-like lines become one Directive
-/// token (the rest of the line in Token::rest). Throws InputError on an unterminated string,
-/// comment, ${...} or #{ block, and on a word with unbalanced '('.
-class Lexer {
-public:
-    Lexer(const std::string& text, std::string fileName);
+inline bool isSpaceChar(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
 
-    /// The k-th next token without consuming it (type End at the end of the input).
-    const Token& peek(std::size_t k = 0);
-    Token next();
-    /// Line of the last consumed token (1 before the first).
-    int line() const { return lastLine_; }
-    /// Keyword named in lexical errors (the entry being read), may be empty.
-    void setContext(const std::string& keyword) { context_ = keyword; }
-    const std::string& fileName() const { return fileName_; }
-
-private:
-    Token scan();
-    void skipSpaceAndComments();
-    [[noreturn]] void fail(int line, const std::string& message) const;
-    char at(std::size_t i) const { return i < text_.size() ? text_[i] : '\0'; }
-
-    const std::string& text_;
-    std::string fileName_;
-    std::string context_;
-    std::size_t pos_ = 0;
-    int lineNo_ = 1;
-    int lastLine_ = 1;
-    std::deque<Token> ahead_;
-};
+inline bool isPunctChar(char c) {
+    return c == ';' || c == '{' || c == '}' || c == '(' || c == ')' || c == '[' || c == ']';
+}
 
 /// True if 'word' can be written unquoted as a keyword or word value.
 bool isPlainWord(const std::string& word);
 /// Quote a string for a dictionary file, escaping '"' and '\'.
 std::string quoteString(const std::string& s);
+/// A plain unsigned integer word of at most 18 digits: the size prefix N of a list N( ... ).
+bool isUnsignedInteger(const Token& t);
 /// Join tokens with single spaces, no space inside brackets: "(0.36 0)", "[0 2 -1 0 0 0 0] 1e-06".
 std::string joinTokens(const std::vector<Token>& tokens, std::size_t begin, std::size_t end);
 

@@ -1,1 +1,1 @@
-wcsph_library(wcsph_fields DEPS wcsph_particles wcsph_dictionary wcsph_case)
+wcsph_library(wcsph_fields DEPS wcsph_format wcsph_particles wcsph_dictionary wcsph_case)

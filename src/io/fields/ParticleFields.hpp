@@ -17,6 +17,7 @@
 /// Binary round trips are bitwise; ascii round trips to the write precision.
 
 #include "core/Types.hpp"
+#include "io/format/WriteOptions.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
@@ -24,14 +25,6 @@
 #include <vector>
 
 namespace wcsph::io {
-
-enum class WriteFormat { ascii, binary };
-
-struct FieldWriteOptions {
-    WriteFormat format = WriteFormat::ascii;
-    int precision = 6;        ///< significant digits in ascii
-    std::string location;     ///< FoamFile 'location' entry, e.g. "0.1/particles"
-};
 
 // ---- single fields ----
 void writeScalarField(const std::filesystem::path& file, const std::vector<Scalar>& v,

@@ -1,0 +1,1 @@
+wcsph_library(wcsph_format DEPS wcsph_core)
