@@ -1,6 +1,7 @@
 #pragma once
 /// \file Time.hpp
-/// \brief controlDict time control, time-folder names and exact-restart state.
+/// \brief The run-time state of a run: the current time, index and step, write times,
+/// stop requests and purgeWrite; built from the controlDict's TimeControls.
 ///
 /// Solver loop (see applications/solvers/wcsphFoam):
 ///   Time runTime(caseDir, controlDict, args.found("-latestTime"));
@@ -11,16 +12,10 @@
 ///       runTime.advance(dt);
 ///       if (runTime.writeTime()) { ... write runTime.timeName() ...; runTime.purge(); }
 ///   }
-/// Keys (OpenFOAM semantics): application, startFrom (startTime|firstTime|latestTime),
-/// startTime, stopAt (endTime|writeNow|noWriteNow|nextWrite), endTime, deltaT,
-/// writeControl (adjustableRunTime|adjustable|runTime|timeStep|clockTime|cpuTime),
-/// writeInterval, purgeWrite, writeFormat (ascii|binary), writePrecision,
-/// writeCompression (off only), timeFormat (general|fixed|scientific), timePrecision,
-/// runTimeModifiable, adjustTimeStep, maxDeltaT, maxCo (the SPH CFL number), functions.
-/// Unknown keys are errors with a suggestion.
+/// The controlDict keys are read by TimeControls (io/case/TimeControls.hpp); the time
+/// folders and uniform/time files are in TimeIO.cpp.
 
-#include "io/dictionary/Dictionary.hpp"
-#include "io/fields/ParticleFields.hpp"
+#include "io/case/TimeControls.hpp"
 
 #include <filesystem>
 #include <string>
@@ -28,10 +23,6 @@
 #include <vector>
 
 namespace wcsph::io {
-
-enum class WriteControl { adjustableRunTime, runTime, timeStep, clockTime, cpuTime };
-enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
-enum class TimeFormat { general, fixed, scientific };
 
 /// Contents of <time>/uniform/time.
 struct TimeState {
@@ -49,6 +40,10 @@ public:
     /// and reads <start>/uniform/time when present for the exact value and index.
     Time(const std::filesystem::path& caseDir, const Dictionary& controlDict,
          bool forceLatest = false);
+    Time(const std::filesystem::path& caseDir, TimeControls controls, bool forceLatest = false);
+
+    /// The controlDict settings this run follows.
+    const TimeControls& controls() const { return controls_; }
 
     const std::filesystem::path& caseDir() const { return caseDir_; }
     const std::string& startName() const { return startName_; }
@@ -58,7 +53,7 @@ public:
     Label timeIndex() const { return state_.index; }
     Scalar deltaT() const { return state_.deltaT; }   ///< last step taken (or initial deltaT)
     Scalar startTime() const { return startValue_; }
-    Scalar endTime() const { return endTime_; }
+    Scalar endTime() const { return controls_.endTime(); }
     /// Name of the current time (formatted by timeFormat/timePrecision).
     std::string timeName() const { return nameOf(state_.value); }
     std::string nameOf(Scalar t) const;
@@ -86,20 +81,23 @@ public:
     void purge();
     /// The next write time k*writeInterval (runTime and adjustableRunTime), else endTime.
     Scalar nextWriteTime() const;
-    StopAt stopAt() const { return stopAt_; }
-    TimeFormat timeFormat() const { return timeFormat_; }
+    StopAt stopAt() const { return controls_.stopAt(); }
+    TimeFormat timeFormat() const { return controls_.timeFormat(); }
+    /// timePrecision, grown when a new time name would repeat the last one written.
     int timePrecision() const { return timePrecision_; }
-    int purgeWrite() const { return purgeWrite_; }
+    int purgeWrite() const { return controls_.purgeWrite(); }
 
-    WriteFormat writeFormat() const { return writeFormat_; }
-    int writePrecision() const { return writePrecision_; }
-    FieldWriteOptions fieldOptions(const std::string& location) const;
-    WriteControl writeControl() const { return writeControl_; }
-    Scalar writeInterval() const { return writeInterval_; }
+    WriteFormat writeFormat() const { return controls_.writeFormat(); }
+    int writePrecision() const { return controls_.writePrecision(); }
+    FieldWriteOptions fieldOptions(const std::string& location) const {
+        return controls_.fieldOptions(location);
+    }
+    WriteControl writeControl() const { return controls_.writeControl(); }
+    Scalar writeInterval() const { return controls_.writeInterval(); }
     /// maxCo from the controlDict if given (the SPH CFL number), else -1.
-    Scalar maxCo() const { return maxCo_; }
-    bool adjustTimeStep() const { return adjustTimeStep_; }
-    Scalar initialDeltaT() const { return initialDeltaT_; }
+    Scalar maxCo() const { return controls_.maxCo(); }
+    bool adjustTimeStep() const { return controls_.adjustTimeStep(); }
+    Scalar initialDeltaT() const { return controls_.deltaT(); }
 
     /// Write uniform/time (value with 17 digits) into 'timeDir'/uniform/time.
     void writeUniformTime(const std::filesystem::path& timeDir) const;
@@ -110,21 +108,18 @@ public:
     static bool readUniformTime(const std::filesystem::path& timeDir, TimeState& state);
 
 private:
+    bool writesAtMultiples() const;
+    /// DivergenceError unless dt is a positive number.
+    void checkStep(Scalar dt) const;
+    /// Is the step ending at t a write time by writeControl? May snap t onto the write time.
+    bool writeControlSays(Scalar& t);
+    /// stopAt and a requestWriteNow after the step.
+    void applyStopAt();
+
     std::filesystem::path caseDir_;
+    TimeControls controls_;
     std::string startName_;
     Scalar startValue_ = 0;
-    Scalar endTime_ = 0;
-    Scalar initialDeltaT_ = 0;
-    Scalar maxDeltaT_ = 0;
-    Scalar maxCo_ = -1;
-    bool adjustTimeStep_ = true;
-    WriteControl writeControl_ = WriteControl::adjustableRunTime;
-    StopAt stopAt_ = StopAt::endTime;
-    Scalar writeInterval_ = 0;
-    int purgeWrite_ = 0;
-    WriteFormat writeFormat_ = WriteFormat::ascii;
-    int writePrecision_ = 6;
-    TimeFormat timeFormat_ = TimeFormat::general;
     int timePrecision_ = 6;
     TimeState state_;
     bool writeTime_ = false;
