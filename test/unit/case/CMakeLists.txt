@@ -1,1 +1,1 @@
-wcsph_add_unit_test(caseTest TimeFolderTest.cpp TimeTest.cpp LIBS wcsph_case)
+wcsph_add_unit_test(caseTest TimeFolderTest.cpp TimeTest.cpp TimeControlsTest.cpp LIBS wcsph_case)
