@@ -56,7 +56,7 @@ wcsph_fuzz_library(wcsph_fuzz_dictionary io/dictionary)
 wcsph_add_fuzzer(dictionaryFuzz DictionaryFuzz.cpp LIBS wcsph_fuzz_dictionary)
 
 # Field-file readers (io/fields) and what they need: particles (ParticleSet), core headers,
-# the dictionary library (foamFileHeader). ParticleSet.cpp has OpenMP pragmas: serial here.
+# the dictionary library (foamFileHeader, and Dictionary::parseHeader for the FoamFile header). ParticleSet.cpp has OpenMP pragmas: serial here.
 wcsph_fuzz_library(wcsph_fuzz_particles particles)
 target_compile_options(wcsph_fuzz_particles PRIVATE -Wno-unknown-pragmas)
 wcsph_fuzz_library(wcsph_fuzz_fields io/fields DEPS wcsph_fuzz_particles wcsph_fuzz_dictionary)

@@ -49,6 +49,8 @@
 ///     on line 2)") where OpenFOAM keeps the last one; only entries that came from a `$sub;`
 ///     merge may be overridden.
 ///   - A ';' right after a closing '}' is tolerated; other stray ';', ')' or '}' are errors.
+///   - Control characters (other than tab, CR, form feed) are errors outside comments and
+///     #{ #} blocks, in files and in text given to parse() alike.
 ///   - Limits: nesting of { } and ( ) deeper than 256 levels, #include deeper than 32 files
 ///     more than 1e6 tokens after macro expansion and files over 64 MiB are errors (protects
 ///     against stack exhaustion, exponential macro growth and reading a device by mistake).

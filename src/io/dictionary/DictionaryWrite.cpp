@@ -4,7 +4,6 @@
 #include "io/dictionary/DictionaryImpl.hpp"
 
 #include <algorithm>
-#include <iterator>
 
 namespace wcsph::io {
 
@@ -32,19 +31,23 @@ void checkKey(const std::string& file, const std::string& key) {
 
 void detail::writeTree(const Tree& tree, int indent, bool top, std::string& out) {
     const std::string pad(static_cast<std::size_t>(std::max(indent, 0)) * 4, ' ');
-    for (auto it = tree.begin(); it != tree.end(); ++it) {
-        const auto& [key, node] = *it;
+    // A blank line between a sub-dictionary and the next entry written (not after the last
+    // one, even when a FoamFile header that is not written follows: found by the fuzzer,
+    // test/fuzz/regressions/dictionary/headerLast).
+    bool afterDict = false;
+    for (const auto& [key, node] : tree) {
         if (top && key == "FoamFile") {
             continue;
         }
+        if (afterDict) {
+            out += "\n";
+        }
         const std::string k = keyText(key);
+        afterDict = node.data().isDict;
         if (node.data().isDict) {
             out += pad + k + "\n" + pad + "{\n";
             writeTree(node, indent + 1, false, out);
             out += pad + "}\n";
-            if (std::next(it) != tree.end()) {
-                out += "\n";
-            }
             continue;
         }
         const std::vector<detail::Token>& tokens = node.data().tokens;
