@@ -49,6 +49,8 @@
 ///     on line 2)") where OpenFOAM keeps the last one; only entries that came from a `$sub;`
 ///     merge may be overridden.
 ///   - A ';' right after a closing '}' is tolerated; other stray ';', ')' or '}' are errors.
+///   - Control characters (other than tab, CR, form feed) are errors outside comments and
+///     #{ #} blocks, in files and in text given to parse() alike.
 ///   - Limits: nesting of { } and ( ) deeper than 256 levels, #include deeper than 32 files
 ///     more than 1e6 tokens after macro expansion and files over 64 MiB are errors (protects
 ///     against stack exhaustion, exponential macro growth and reading a device by mistake).
@@ -86,6 +88,14 @@ public:
     static Dictionary read(const std::filesystem::path& file);
     /// Parse text; fileName is used in error messages and to resolve #include.
     static Dictionary parse(const std::string& text, const std::string& fileName);
+
+    /// Parse only the FoamFile header at the start of 'text', for files whose body is not a
+    /// dictionary (field files): the same lexer and parser, stopped at the header's closing
+    /// '}' (nothing after it is read). Returns the header's entries (scope "FoamFile");
+    /// 'bodyOffset' is set to the offset just after the '}'. Throws InputError, e.g.
+    /// "0/particles/rho:10: missing FoamFile header (found '186')".
+    static Dictionary parseHeader(const std::string& text, const std::string& fileName,
+                                  std::size_t& bodyOffset);
 
     /// File the dictionary (or sub-dictionary) was read from, as given to read().
     const std::string& fileName() const;
@@ -140,9 +150,11 @@ private:
 
 /// Text of a FoamFile header block plus banner, for files the tools write.
 /// format: "ascii" or "binary"; cls: e.g. "dictionary", "vectorField";
-/// location: e.g. "\"0.1/particles\""; object: file name.
+/// location: e.g. "\"0.1/particles\""; object: file name; arch: e.g. "LSB;label=64;scalar=64"
+/// (written after format when not empty, as OpenFOAM does for binary files).
 std::string foamFileHeader(const std::string& format, const std::string& cls,
-                           const std::string& location, const std::string& object);
+                           const std::string& location, const std::string& object,
+                           const std::string& arch = "");
 
 /// Damerau-Levenshtein-ish edit distance, used for "did you mean" suggestions.
 std::size_t editDistance(const std::string& a, const std::string& b);
