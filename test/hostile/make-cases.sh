@@ -43,10 +43,10 @@ mk jumpGenerate-nWallLayers1e6 jumpGenerate "tank dicts" \
 "$JG:11: nWallLayers: 1000000 wall layers give about 1e+12 particles, more than the limit 5e+07" \
 "setEntry $JG nWallLayers 1000000"
 mk jumpGenerate-nWallLayersBeyondInt jumpGenerate "tank dicts" \
-"$JG:11: nWallLayers: 10000000000 is out of range: expected an integer in 1..100" \
+"$JG:11: nWallLayers: integer out of range: '10000000000'" \
 "setEntry $JG nWallLayers 10000000000"
 mk jumpGenerate-nWallLayersFraction jumpGenerate "tank dicts" \
-"$JG:11: nWallLayers: expected an integer, found 2.5" \
+"$JG:11: nWallLayers: expected an integer, found '2.5'" \
 "setEntry $JG nWallLayers 2.5"
 mk jumpGenerate-inflowLayers2e9 jumpGenerate "channel dicts" \
 "$JG:27: layers: 2000000000 inflow layers give about" \
@@ -61,37 +61,37 @@ mk jumpGenerate-dx1e-300 jumpGenerate "tank dicts" \
 "$JG:10: dx: dx = 1e-300 over a length of 0.1 m and walls 0.08 m high gives about 8e+597 particles, more than the limit 5e+07 (check dx and length)" \
 "setEntry $JG dx 1e-300"
 mk jumpGenerate-dx1e-7 jumpGenerate "tank dicts" \
-"$JG:10: dx: dx = 1e-07 over a length of 0.1 m and walls 0.08 m high gives about 8e+11 particles, more than the limit 5e+07 (check dx and length)" \
+"$JG:10: dx: dx = 1e-07 over a length of 0.1 m and walls 0.08 m high gives about 8.0001e+11 particles, more than the limit 5e+07 (check dx and length)" \
 "setEntry $JG dx 1e-7"
 mk jumpGenerate-dxDenormal jumpGenerate "channel dicts" \
-"$JG:10: dx: dx = 4.94066e-324 over a length of 0.2 m" \
+"$JG:10: dx: dx = 4.94066e-324 over a length of 0.2 m and a depth of 0.0420536 m gives about" \
 "setEntry $JG dx 4.9e-324"
 mk jumpGenerate-dx1e300 jumpGenerate "tank dicts" \
 "$JG:14: depth: depth 0.05 holds no particle row at dx = 1e+300 (it must exceed dx/2)" \
 "setEntry $JG dx 1e300"
 mk jumpGenerate-dxHugeExponent jumpGenerate "tank dicts" \
-"$JG:10: dx: number out of range: 1e99999" \
+"$JG:10: dx: number out of range: '1e99999'" \
 "setEntry $JG dx 1e99999"
 mk jumpGenerate-dxNegativeZero jumpGenerate "tank dicts" \
 "$JG:10: dx: must be greater than 0, found -0" \
 "setEntry $JG dx -0"
 mk jumpGenerate-depth1e300 jumpGenerate "tank dicts" \
-"$JG:14: depth:" \
+"$JG:14: depth: depth 1e+300 m at dx = 0.01 gives about 1e+302 particles, more than the limit 5e+07" \
 "setEntry $JG depth 1e300; sed -i '/^wallHeight/d' $JG"
 mk jumpGenerate-wallHeight1e300 jumpGenerate "tank dicts" \
-"$JG:15: wallHeight: walls 1e+300 m high at dx = 0.01 give about" \
+"$JG:15: wallHeight: walls 1e+300 m high at dx = 0.01 give about 1.8e+303 particles, more than the limit 5e+07 (check wallHeight)" \
 "setEntry $JG wallHeight 1e300"
 mk jumpGenerate-channelHeight1e300 jumpGenerate "channel dicts" \
-"$JG:14: height:" \
+"$JG:14: height: 1e+300 m at dx = 0.004 gives a cell grid of about 1e+302 rows, more than the limit" \
 "setEntry $JG height 1e300"
 mk jumpGenerate-upstreamDepth1e300 jumpGenerate "channel dicts" \
-"$JG:18: depth:" \
+"$JG:17: depth: depth 1e+300 m at dx = 0.004 gives about" \
 "sed -i -E '18s/depth.*/depth 1e300;/' $JG; sed -i '/^height/d' $JG"
 mk jumpGenerate-writePrecision1e9 jumpGenerate "tank dicts ascii" \
 "$CD:21: writePrecision: must be in 1..17, found 1000000000" \
 "setEntry $CD writePrecision 1000000000"
 mk jumpGenerate-writePrecisionBeyondInt jumpGenerate "tank dicts ascii" \
-"$CD:21: writePrecision: must be in 1..17, found 99999999999" \
+"$CD:21: writePrecision: integer out of range: '99999999999'" \
 "setEntry $CD writePrecision 99999999999"
 mk jumpGenerate-timePrecisionBeyondInt jumpGenerate "tank dicts" \
 "$CD:23: timePrecision: must be in 1..17, found 4294967297" \
@@ -114,7 +114,7 @@ mk jumpGenerate-gZero jumpGenerate "tank dicts" \
 "$PP:10: g:" \
 "setEntry $PP g '(0 0)'"
 mk jumpGenerate-gUpward jumpGenerate "tank dicts" \
-"$PP:10: g: must point down (negative y), found (0 9.81)" \
+"$PP:10: g: gravity must point down the y axis (bed at y = 0), e.g. (0 -9.81), found (0 9.81)" \
 "setEntry $PP g '(0 9.81)'"
 mk jumpGenerate-gNaN jumpGenerate "tank dicts" \
 "$PP:10: g:" \
@@ -123,7 +123,7 @@ mk jumpGenerate-nu1e300 jumpGenerate "tank dicts" \
 "$PP:11: nu: 1e+300 m2/s is outside the range 0 .. 1 m2/s" \
 "setEntry $PP nu 1e300"
 mk jumpGenerate-nuNegative jumpGenerate "tank dicts" \
-"$PP:11: nu: must be >= 0, found -1e-06" \
+"$PP:11: nu: must not be negative" \
 "setEntry $PP nu -1e-6"
 mk jumpGenerate-soundSpeedFactor1e300 jumpGenerate "tank dicts" \
 "$JG:12: soundSpeedFactor: 1e+300 is outside the range" \
@@ -132,19 +132,19 @@ mk jumpGenerate-soundSpeedFactor1e-300 jumpGenerate "tank dicts" \
 "$JG:12: soundSpeedFactor: 1e-300 is outside the range" \
 "setEntry $JG soundSpeedFactor 1e-300"
 mk jumpGenerate-c01e300 jumpGenerate "tank dicts" \
-"$JG:16: c0: 1e+300 m/s is outside the range" \
-"echo 'c0 1e300;' >> $JG"
+"$JG:12: c0: 1e+300 m/s is outside the range" \
+"sed -i 's/^soundSpeedFactor.*/c0 1e300;/' $JG"
 mk jumpGenerate-upstreamVelocity1e300 jumpGenerate "channel dicts" \
-"$JG:19: velocity: 1e+300 m/s is outside the range" \
+"$JG:19: velocity: 1e+300 m/s is outside the range 0 .. 100 m/s" \
 "sed -i -E '19s/velocity.*/velocity 1e300;/' $JG"
 mk jumpGenerate-upstreamVelocity1e-300 jumpGenerate "channel dicts" \
-"$JG:19: velocity:" \
+"$JG:19: velocity: 1e-300 m/s gives a downstream (Belanger) depth of 0 m: no jump can form (upstream Froude number 2e-300 <= 1)" \
 "sed -i -E '19s/velocity.*/velocity 1e-300;/' $JG"
 mk jumpGenerate-downstreamVelocity1e300 jumpGenerate "channel dicts" \
 "$JG:23: velocity:" \
 "sed -i -E '23s/velocity.*/velocity 1e300;/' $JG"
 mk jumpGenerate-jumpPositionNaN jumpGenerate "channel dicts" \
-"$JG:15: jumpPosition: must lie inside the flume (0, 0.2), found nan" \
+"$JG:15: jumpPosition: expected a number, found 'nan'" \
 "setEntry $JG jumpPosition nan"
 
 # ===================== 3. inputs that never end (jumpGenerate) =====================
@@ -164,16 +164,16 @@ mk jumpGenerate-physicalPropertiesFifo jumpGenerate "tank dicts" \
 "$PP: not a regular file (a named pipe)" \
 "rm $PP; mkfifo $PP"
 mk jumpGenerate-includeFifo jumpGenerate "tank dicts" \
-"$JG:16: #include \"extra\": not a regular file (a named pipe)" \
+"$JG:16: #include: cannot open file 'system/extra'" \
 "mkfifo system/extra; echo '#include \"extra\"' >> $JG"
 mk jumpGenerate-includeSelf jumpGenerate "tank dicts" \
-"$JG:16: #include \"jumpGenerateDict\": includes itself" \
+"$JG:16: #include: recursive include of 'system/jumpGenerateDict'" \
 "echo '#include \"jumpGenerateDict\"' >> $JG"
 mk jumpGenerate-deepNesting jumpGenerate "tank dicts" \
-"$JG:16: too deeply nested" \
+"$JG:16: a: nesting deeper than 256 levels" \
 "{ printf 'deep '; for i in \$(seq 200000); do printf '{ a '; done; } >> $JG"
 mk jumpGenerate-hugeDict jumpGenerate "tank dicts" \
-"$JG: file is" \
+"$JG: file 'system/jumpGenerateDict' is larger than 64 MiB" \
 "head -c 100000000 /dev/zero | tr '\\0' ' ' >> $JG"
 
 # ===================== 5. stale results =====================
@@ -197,10 +197,10 @@ mk jumpGenerate-includeEtcPasswd jumpGenerate "tank dicts" \
 "$JG:16: #include \"/etc/passwd\": outside the case" \
 "echo '#include \"/etc/passwd\"' >> $JG"
 mk jumpGenerate-includeEtc jumpGenerate "tank dicts" \
-"$JG:16: #includeEtc \"caseDicts/none\": no such file in" \
+"$JG:16: #includeEtc: cannot find 'caseDicts/none' in \$WCSPH_PROJECT_DIR/etc or \$WM_PROJECT_DIR/etc" \
 "echo '#includeEtc \"caseDicts/none\"' >> $JG"
 mk jumpGenerate-includeValueEcho jumpGenerate "tank dicts" \
-"$JG:" \
+"$JG:16: #include \"../../outside/dxfile\": outside the case" \
 "mkdir -p ../outside; printf 'dx HOSTILE-SECRET-LINE;\\n' > ../outside/dxfile; echo '#include \"../../outside/dxfile\"' >> $JG"
 
 # ===================== 7. clear words (jumpGenerate) =====================
@@ -211,7 +211,7 @@ mk jumpGenerate-nbspAfterKeyword jumpGenerate "tank dicts" \
 "$JG:10: U+00A0 no-break space after 'dx'" \
 "sed -i -E 's/^dx[[:space:]]+/dx\\xc2\\xa0/' $JG"
 mk jumpGenerate-nulByte jumpGenerate "tank dicts" \
-"$JG:10: control character NUL (0x00)" \
+"$JG:10: not a text file (control character 0x00 at byte 173): expected an OpenFOAM dictionary" \
 "sed -i -E 's/^dx[[:space:]]+0.01/dx 0.0\\x001/' $JG"
 mk jumpGenerate-crlf jumpGenerate "tank dicts" "ran correctly" \
 "sed -i 's/\$/\\r/' $JG $PP $CD" 0
@@ -220,12 +220,12 @@ mk jumpGenerate-tabs jumpGenerate "tank dicts" "ran correctly" \
 mk jumpGenerate-noTrailingNewline jumpGenerate "tank dicts" "ran correctly" \
 "truncate -s -1 $JG" 0
 mk jumpGenerate-emptyFile jumpGenerate "tank dicts" \
-"$JG: missing FoamFile header" \
+"$JG: type: keyword not found in top-level dictionary" \
 ": > $JG"
 mk jumpGenerate-caseIsFile "jumpGenerate -case system/controlDict" "tank dicts" \
-"-case: system/controlDict is not a directory" ""
+"-case: 'system/controlDict' is not a directory" ""
 mk jumpGenerate-readOnlyCase jumpGenerate "tank dicts" \
-"cannot write 0/: Permission denied (the case folder is read-only)" ""
+"cannot create directory: Permission denied" ""
 touch "$C/jumpGenerate-readOnlyCase/readonly"
 mk jumpGenerate-unusedWrongType jumpGenerate "channel dicts" \
 "$JG:14: height: expected a number, found 'tall'" \
@@ -245,7 +245,7 @@ mk wcsphFoam-writeIntervalDenormal wcsphFoam "tank" \
 "$CD:18: writeInterval: 4.94066e-324 s would write" \
 "setEntry $CD writeInterval 4.9e-324"
 mk wcsphFoam-writeIntervalTimeStepHuge wcsphFoam "tank" \
-"$CD:18: writeInterval:" \
+"$CD:18: writeInterval: 1e+300 time steps is more than the limit 9223372036854775807" \
 "setEntry $CD writeControl timeStep; setEntry $CD writeInterval 1e300"
 mk wcsphFoam-maxDeltaT1e-300 wcsphFoam "tank" \
 "$CD:24: maxDeltaT: 1e-300 s gives about 2e+298 time steps to endTime 0.02, more than the limit" \
@@ -257,19 +257,19 @@ mk wcsphFoam-deltaTFixedHuge wcsphFoam "tank" \
 "$CD:14: deltaT: a fixed deltaT of 1 s is above the stable step" \
 "setEntry $CD adjustTimeStep no; setEntry $CD deltaT 1"
 mk wcsphFoam-maxCo1e-300 wcsphFoam "tank" \
-"$CD:16: maxCo:" \
+"$CD:16: maxCo: must be in 0.01 .. 1, found 1e-300" \
 "setEntry $CD maxCo 1e-300"
 mk wcsphFoam-writePrecision1e9 wcsphFoam "tank ascii" \
 "$CD:21: writePrecision: must be in 1..17, found 1000000000" \
 "setEntry $CD writePrecision 1000000000"
 mk wcsphFoam-writePrecisionBeyondInt wcsphFoam "tank ascii" \
-"$CD:21: writePrecision: must be in 1..17, found 99999999999" \
+"$CD:21: writePrecision: integer out of range: '99999999999'" \
 "setEntry $CD writePrecision 99999999999"
 mk wcsphFoam-purgeWriteBeyondInt wcsphFoam "tank" \
-"$CD:19: purgeWrite: must be in 0..2147483647, found 1e+20" \
+"$CD:19: purgeWrite: integer out of range: '100000000000000000000'" \
 "setEntry $CD purgeWrite 100000000000000000000"
 mk wcsphFoam-wallCheckIntervalNegative wcsphFoam "tank" \
-"$SS:24: wallCheckInterval: must be >= 0, found -1" \
+"$SS:24: wallCheckInterval: must be >= 0 (0: off), found -1" \
 "echo 'wallCheckInterval -1;' >> $SS"
 mk wcsphFoam-wallCheckIntervalBeyondInt wcsphFoam "tank" \
 "$SS:24: wallCheckInterval:" \
@@ -284,19 +284,19 @@ mk wcsphFoam-maxCoWordFixed wcsphFoam "tank" \
 "$CD:16: maxCo: expected a number, found 'abc'" \
 "setEntry $CD adjustTimeStep no; setEntry $CD maxCo abc"
 mk wcsphFoam-cfl1e-300 wcsphFoam "tank" \
-"$SS:24: cfl:" \
-"echo 'cfl 1e-300;' >> $SS"
+"$SS:24: cfl: must be in 0.01 .. 1, found 1e-300" \
+"sed -i '/^maxCo/d' $CD; echo 'cfl 1e-300;' >> $SS"
 mk wcsphFoam-hByDx1e-300 wcsphFoam "tank" \
 "$SS:10: hByDx:" \
 "setEntry $SS hByDx 1e-300"
 mk wcsphFoam-alpha1e300 wcsphFoam "tank" \
-"$SS:13: alpha: 1e+300 is outside the range" \
+"$SS:13: alpha: 1e+300 is outside the range 0 .. 1" \
 "sed -i -E '13s/alpha.*/alpha 1e300;/' $SS"
 mk wcsphFoam-delta1e300 wcsphFoam "tank" \
-"$SS:18: delta: 1e+300 is outside the range" \
+"$SS:18: delta: must be between 0 and 1, found 1e+300" \
 "sed -i -E '18s/delta .*/delta 1e300;/' $SS"
 mk wcsphFoam-densityBand1e300 wcsphFoam "tank" \
-"$SS:24: densityBand: 1e+300 is outside the range" \
+"$SS:24: densityBand: 1e+300 is outside the range 0 .. 1" \
 "echo 'densityBand 1e300;' >> $SS"
 mk wcsphFoam-rho01e300 wcsphFoam "tank" \
 "$PP:9: rho0: 1e+300 kg/m3 is outside the range 1 .. 1e+05 kg/m3" \
@@ -314,8 +314,24 @@ mk wcsphFoam-c01e-300 wcsphFoam "tank" \
 "$PRP:24: c0: 1e-300 m/s is outside the range" \
 "setEntry $PRP c0 1e-300"
 mk wcsphFoam-particlePropertiesDxTiny wcsphFoam "tank" \
-"$PRP:22: dx:" \
+"$PRP:22: dx: 1e-300 gives a cell grid of about 4.6e+18 cells for the domain box, more than the limit" \
 "setEntry $PRP dx 1e-300"
+
+mk wcsphFoam-domainMax1e300 wcsphFoam "tank" \
+"$PRP:35: max: the domain box (-0.045, -0.045) - (0.145, 1e+300) at dx = 0.01 gives about" \
+"sed -i -E 's/^( *max +).*/\\1(0.145 1e300);/' $PRP"
+mk wcsphFoam-channelHeight1e300 wcsphFoam "channel dicts" \
+"$JG:14: height:" \
+"setEntry $JG height 1e300; \"\$JUMPGENERATE\" > /dev/null"
+mk wcsphFoam-gZeroAfterGenerate wcsphFoam "tank" \
+"$PP:10: g: gravity must point down the y axis" \
+"setEntry $PP g '(0 0)'"
+mk wcsphFoam-particlePropertiesFifo wcsphFoam "tank" \
+"$PRP: not a regular file (a named pipe)" \
+"rm $PRP; mkfifo $PRP"
+mk wcsphFoam-latestTimeGarbageFolder "wcsphFoam -latestTime" "tank run" \
+"1e300/uniform/time: value 0.02 does not match the folder name 1e300" \
+"cp -r 0.02 1e300"
 
 # ===================== wcsphFoam: arguments =====================
 mk wcsphFoam-threads1e9 "wcsphFoam -threads 1000000000" "tank" \
@@ -325,11 +341,11 @@ mk wcsphFoam-threads3x "wcsphFoam -threads 3x" "tank" \
 mk wcsphFoam-threadsNegative "wcsphFoam -threads -4" "tank" \
 "-threads: expected a positive integer, found '-4'" ""
 mk wcsphFoam-threadsBeyondInt "wcsphFoam -threads 99999999999" "tank" \
-"-threads: 99999999999 is more than the limit" ""
+"-threads: expected a positive integer, found '99999999999'" ""
 mk wcsphFoam-caseMissing "wcsphFoam -case /nonexistent/case" "tank" \
 "/nonexistent/case" ""
 mk wcsphFoam-readOnlyCase wcsphFoam "tank" \
-"cannot write the time folder 0.01: Permission denied (the case folder is read-only)" ""
+"cannot create directory: Permission denied" ""
 touch "$C/wcsphFoam-readOnlyCase/readonly"
 
 # ===================== wcsphFoam: 3. field files that never end =====================
@@ -349,13 +365,13 @@ mk wcsphFoam-uniformTimeFifo wcsphFoam "tank" \
 "0/uniform/time: not a regular file (a named pipe)" \
 "rm 0/uniform/time; mkfifo 0/uniform/time"
 mk wcsphFoam-asciiCount2e32 wcsphFoam "tank ascii" \
-"0/particles/rho:17: count 4294967296 does not match the 186 particles of the other fields" \
+"0/particles/rho:206: expected 4294967296 values, found 186" \
 "sed -i -E 's/^186\$/4294967296/' 0/particles/rho"
 mk wcsphFoam-asciiCountHugeAll wcsphFoam "tank ascii" \
-"0/particles/U:17: the file ends after 186 of the 1000000000 values its header declares" \
+"0/particles/positions:206: expected 1000000000 values, found 186" \
 "sed -i -E 's/^186\$/1000000000/' 0/particles/*"
 mk wcsphFoam-binaryCountHuge wcsphFoam "tank" \
-"0/particles/rho: the header declares 4000000000 values (32000000000 bytes) but the file has" \
+"0/particles/rho: binary data size mismatch: expected 32000000000 bytes (4000000000 values of 8 bytes), found 1488 bytes (line 19: count 4000000000)" \
 "sed -i -E 's/^186\$/4000000000/' 0/particles/rho"
 mk wcsphFoam-uniformListHuge wcsphFoam "tank ascii" \
 "0/particles/rho:17: count 4294967296" \
@@ -366,46 +382,45 @@ mk wcsphFoam-uniformListHugeAll wcsphFoam "tank ascii" \
 
 # ===================== wcsphFoam: 4. the start state =====================
 mk wcsphFoam-massZero wcsphFoam "tank ascii" \
-"0/particles/mass:64: particle 46 (id 46, fluid): mass 0 must be positive" \
+"0/particles/mass:156: particle 136 (id 136, fluid): mass 0 must be positive; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/mass \$i 0"
 mk wcsphFoam-massNegative wcsphFoam "tank ascii" \
-"0/particles/mass:" \
+"0/particles/mass:156: particle 136 (id 136, fluid): mass -0.1 must be positive; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/mass \$i -0.1"
 mk wcsphFoam-rhoZero wcsphFoam "tank ascii" \
-"0/particles/rho:" \
+"0/particles/rho:156: particle 136 (id 136, fluid): density 0 is outside rho0 (1 +/- 0.1) = 900 .. 1100; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/rho \$i 0"
 mk wcsphFoam-rhoNegative wcsphFoam "tank ascii" \
-"0/particles/rho:" \
+"0/particles/rho:156: particle 136 (id 136, fluid): density -1000 is outside rho0 (1 +/- 0.1) = 900 .. 1100; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/rho \$i -1000"
 mk wcsphFoam-rhoWallZero wcsphFoam "tank ascii" \
-"0/particles/rho:" \
+"0/particles/rho:20: particle 0 (id 0, wall): density 0 must be positive; the run is not started" \
 "setAsciiValue 0/particles/rho 0 0"
 mk wcsphFoam-velocity1e300 wcsphFoam "tank ascii" \
-"0/particles/U:" \
+"0/particles/U:156: particle 136 (id 136, fluid): speed 1e+300 m/s is above c0 = 7.00357 m/s (constant/particleProperties); the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/U \$i '(1e300 0 0)'"
 mk wcsphFoam-velocityAbsurd wcsphFoam "tank ascii" \
-"0/particles/U:" \
+"0/particles/U:156: particle 136 (id 136, fluid): speed 1000 m/s is above c0 = 7.00357 m/s (constant/particleProperties); the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/U \$i '(1000 0 0)'"
 mk wcsphFoam-zComponentPosition wcsphFoam "tank ascii" \
-"0/particles/positions:" \
+"0/particles/positions:156: particle 136 (id 136, fluid): z component 0.5 is not 0 (the solver is 2D)" \
 "i=\$(firstIndexOfKind 0/particles 0); line=\$(asciiValueLine 0/particles/positions \$i); sed -i -E \"\${line}s/ 0\\)\$/ 0.5)/\" 0/particles/positions"
 mk wcsphFoam-zComponentVelocity wcsphFoam "tank ascii" \
-"0/particles/U:" \
+"0/particles/U:156: particle 136 (id 136, fluid): z component 1 is not 0 (the solver is 2D)" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/U \$i '(0 0 1)'"
 mk wcsphFoam-kindNegative wcsphFoam "tank ascii" \
 "0/particles/kind:" \
 "setAsciiValue 0/particles/kind 3 -1"
 mk wcsphFoam-idNegative wcsphFoam "tank ascii" \
-"0/particles/id:" \
+"0/particles/id:23: value 3 is -5: an id must be >= 0" \
 "setAsciiValue 0/particles/id 3 -5"
-mk wcsphFoam-idBeyondInt wcsphFoam "tank ascii" \
-"0/particles/id:" \
-"setAsciiValue 0/particles/id 3 99999999999"
+mk wcsphFoam-idBeyondInt wcsphFoam "tank ascii" "ran correctly" \
+"setAsciiValue 0/particles/id 3 99999999999" 0
 mk wcsphFoam-mirrorOutOfRange wcsphFoam "tank ascii" \
-"0/particles/mirror:" \
-"setAsciiValue 0/particles/mirror 0 1000000"
+"0/particles/mirror:20: particle 0 (id 0, wall): mirror point (1e+300, 1e+300) is outside the domain box" \
+"setAsciiValue 0/particles/mirror 0 '(1e300 1e300 0)'"
 mk wcsphFoam-denormalRho wcsphFoam "tank ascii" \
-"0/particles/rho:" \
+"0/particles/rho:156: particle 136 (id 136, fluid): density 4.94066e-324 is outside rho0 (1 +/- 0.1) = 900 .. 1100; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/rho \$i 4.9e-324"
 
 # ===================== wcsphFoam: 5. stale results =====================
@@ -457,13 +472,13 @@ mk wcsphFoam-bomControlDict wcsphFoam "tank" \
 "$CD:1: byte-order mark (U+FEFF) at the start of the file" \
 "printf '\\xef\\xbb\\xbf' | cat - $CD > x && mv x $CD"
 mk wcsphFoam-nbspField wcsphFoam "tank ascii" \
-"0/particles/rho:19: U+00A0 no-break space" \
+"0/particles/rho:20: value 0: U+00A0 no-break space before '1011'" \
 "line=\$(asciiValueLine 0/particles/rho 0); sed -i -E \"\${line}s/^/\\xc2\\xa0/\" 0/particles/rho"
 mk wcsphFoam-bomField wcsphFoam "tank ascii" \
-"0/particles/rho:1: byte-order mark (U+FEFF)" \
+"0/particles/rho:1: byte-order mark (U+FEFF) at the start of the file" \
 "printf '\\xef\\xbb\\xbf' | cat - 0/particles/rho > x && mv x 0/particles/rho"
 mk wcsphFoam-binaryBytesAsciiField wcsphFoam "tank ascii" \
-"0/particles/rho:19: control character" \
+"0/particles/rho:20: value 0: control character 0x01 (not a text file?)" \
 "line=\$(asciiValueLine 0/particles/rho 0); sed -i -E \"\${line}s/^.*/\\x01\\x02\\xff\\xfe/\" 0/particles/rho"
 mk wcsphFoam-crlfControlDict wcsphFoam "tank" "ran correctly" \
 "sed -i 's/\$/\\r/' $CD $SS $PP" 0
@@ -479,7 +494,7 @@ mk jumpSample-spacing1e-9 jumpSample "tank run" \
 "system/jumpSampleDict:12: spacing: 1e-09 gives about 1e+08 probes, more than the limit" \
 "printf '$JSD' 1e-9 > system/jumpSampleDict"
 mk jumpSample-spacingNegative jumpSample "tank run" \
-"system/jumpSampleDict:12: spacing: must be greater than 0, found -0.01" \
+"system/jumpSampleDict:12: spacing: must be positive, found -0.01" \
 "printf '$JSD' -0.01 > system/jumpSampleDict"
 mk jumpSample-spacing1e300 jumpSample "tank run" \
 "system/jumpSampleDict:12: spacing:" \
@@ -488,7 +503,7 @@ mk jumpSample-sectionsHuge jumpSample "tank run" \
 "system/jumpSampleDict:8: sections:" \
 "printf '$JSD' 0.0025 > system/jumpSampleDict; sed -i -E 's/^sections.*/sections (1e300 -1e300 nan);/' system/jumpSampleDict"
 mk jumpSample-plotsProfilesHuge "jumpSample -noPlots" "tank run" \
-"system/jumpSampleDict:14: profiles:" \
+"system/jumpSampleDict:16: profiles: integer out of range: '99999999999'" \
 "printf '$JSD' 0.0025 > system/jumpSampleDict; printf 'plots\\n{\\n    profiles 99999999999;\\n}\\n' >> system/jumpSampleDict"
 mk jumpSample-lastFractionHuge jumpSample "tank run" \
 "system/jumpSampleDict:9: lastFraction: must be in (0, 1], found 1e+300" \
@@ -525,6 +540,6 @@ mk particlesToVTK-vtkIsFile particlesToVTK "tank run" \
 "VTK: exists and is not a directory" \
 "echo x > VTK"
 mk particlesToVTK-binaryCountHuge particlesToVTK "tank run" \
-"0.02/particles/rho: the header declares 4000000000 values" \
+"0.02/particles/rho: binary data size mismatch: expected 32000000000 bytes (4000000000 values of 8 bytes), found 1488 bytes (line 19: count 4000000000)" \
 "sed -i -E 's/^186\$/4000000000/' 0.02/particles/rho"
 echo "$(ls "$C" | wc -l) cases written"
