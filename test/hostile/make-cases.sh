@@ -320,9 +320,9 @@ mk wcsphFoam-particlePropertiesDxTiny wcsphFoam "tank" \
 mk wcsphFoam-domainMax1e300 wcsphFoam "tank" \
 "$PRP:35: max: the domain box (-0.045, -0.045) - (0.145, 1e+300) at dx = 0.01 gives about" \
 "sed -i -E 's/^( *max +).*/\\1(0.145 1e300);/' $PRP"
-mk wcsphFoam-channelHeight1e300 wcsphFoam "channel dicts" \
-"$JG:14: height:" \
-"setEntry $JG height 1e300; \"\$JUMPGENERATE\" > /dev/null"
+mk wcsphFoam-channelHeight1e300 wcsphFoam "channel" \
+"$PRP:34: max: the domain box (-0.034, -0.018) - (0.234, 1e+300) at dx = 0.004 gives about" \
+"sed -i -E 's/^( *max +).*/\\1(0.234 1e300);/' $PRP"
 mk wcsphFoam-gZeroAfterGenerate wcsphFoam "tank" \
 "$PP:10: g: gravity must point down the y axis" \
 "setEntry $PP g '(0 0)'"
@@ -428,7 +428,7 @@ mk wcsphFoam-timeNameMismatch wcsphFoam "tank run" \
 "0.02/uniform/time: value 0.02 does not match the folder name 0.5" \
 "setEntry $CD endTime 0.6; mv 0.02 0.5"
 mk wcsphFoam-twoSolvers wcsphFoam "tank" "ran correctly" \
-"setEntry $CD endTime 3; setEntry $CD writeInterval 1" 0
+"setEntry $CD endTime 20; setEntry $CD writeInterval 5" 0
 cat > "$C/wcsphFoam-twoSolvers/during" <<'EOF'
 sleep 0.5
 "$WCSPHFOAM" > ../second.out 2>&1
@@ -440,25 +440,25 @@ grep -q 'second exit 1' ../second.out || { echo "second wcsphFoam did not refuse
 grep -qi 'lock\|already running' ../second.out || { echo "no lock message: $(tail -3 ../second.out)"; exit 1; }
 EOF
 mk wcsphFoam-runTimeModifiableEndTime wcsphFoam "tank" "ran correctly" \
-"setEntry $CD endTime 3; setEntry $CD writeInterval 0.05; echo 'runTimeModifiable yes;' >> $CD" 0
+"setEntry $CD endTime 40; setEntry $CD writeInterval 1; echo 'runTimeModifiable yes;' >> $CD" 0
 cat > "$C/wcsphFoam-runTimeModifiableEndTime/during" <<'EOF'
 sleep 1
-sed -i -E 's/^endTime .*/endTime 0.1;/' system/controlDict
+sed -i -E 's/^endTime .*/endTime 8;/' system/controlDict
 EOF
 cat > "$C/wcsphFoam-runTimeModifiableEndTime/check" <<'EOF'
-# the edit endTime 3 -> 0.1 must have been picked up: the last time folder is 0.1
+# the edit endTime 40 -> 8 (after 1 s, at t of about 1-4 s) must be picked up: last folder 8
 last=$(ls -d [0-9]* | sort -g | tail -1)
-[ "$last" = 0.1 ] || { echo "runTimeModifiable: endTime edit ignored (last time folder $last, not 0.1)"; exit 1; }
+[ "$last" = 8 ] || { echo "runTimeModifiable: endTime edit ignored (last time folder $last, not 8)"; exit 1; }
 EOF
 mk wcsphFoam-runTimeModifiableBadEdit wcsphFoam "tank" "ran correctly" \
-"setEntry $CD endTime 1; setEntry $CD writeInterval 0.5; echo 'runTimeModifiable yes;' >> $CD" 0
+"setEntry $CD endTime 20; setEntry $CD writeInterval 5; echo 'runTimeModifiable yes;' >> $CD" 0
 cat > "$C/wcsphFoam-runTimeModifiableBadEdit/during" <<'EOF'
 sleep 1
 sed -i -E 's/^writeInterval .*/writeInterval -5;/' system/controlDict
 EOF
 cat > "$C/wcsphFoam-runTimeModifiableBadEdit/check" <<'EOF'
-# an invalid edit: the run goes on with the old value and ends at endTime 1
-[ -d 1 ] || { echo "no time folder 1"; exit 1; }
+# an invalid edit: the run goes on with the old value and ends at endTime 20
+[ -d 20 ] || { echo "no time folder 20"; exit 1; }
 EOF
 
 # ===================== wcsphFoam: 6/7 includes and words =====================

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Builds the table of doc/issue13-audit.md from test/hostile/annotations.tsv and a log of
-test/hostile/run.sh (verdicts). Usage: make-doc.py RUNLOG > table.md"""
+test/hostile/run.sh (verdicts). Usage: make-doc.py RUNLOG... > table.md (a later log overrides an earlier one per case)"""
 import re, sys, os
 here = os.path.dirname(os.path.abspath(__file__))
 ann = {}
@@ -9,7 +9,9 @@ for line in open(os.path.join(here, 'annotations.tsv')):
         continue
     name, cls, cause, what = line.rstrip('\n').split('\t')
     ann[name] = (cls, cause, what)
-log = open(sys.argv[1], errors='replace').read().split('\n')
+log = []
+for f in sys.argv[1:]:  # later logs override earlier ones
+    log += open(f, errors='replace').read().split('\n')
 res = {}
 cur = None
 for l in log:
