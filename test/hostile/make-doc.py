@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Builds the table of doc/issue13-audit.md from test/hostile/annotations.tsv and a log of
+"""Builds the verdict table and the summary tables of doc/issue13-audit.md from test/hostile/annotations.tsv and a log of
 test/hostile/run.sh (verdicts). Usage: make-doc.py RUNLOG... > table.md (a later log overrides an earlier one per case)"""
 import re, sys, os
 here = os.path.dirname(os.path.abspath(__file__))
