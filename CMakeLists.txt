@@ -50,7 +50,7 @@ add_subdirectory(src/particles)
 add_subdirectory(src/io/fields)
 add_subdirectory(src/sph)
 add_subdirectory(src/boundaries)
-add_subdirectory(src/sph/schemes)
+add_subdirectory(src/solvers/wcsph)
 add_subdirectory(src/sampling)
 
 # Applications.

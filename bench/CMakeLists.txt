@@ -16,10 +16,10 @@ endfunction()
 
 wcsph_add_benchmark(KernelBench KernelBench.cpp LIBS wcsph_sph)
 wcsph_add_benchmark(NeighbourBench NeighbourBench.cpp LIBS wcsph_particles)
-wcsph_add_benchmark(StepBench StepBench.cpp LIBS wcsph_schemes wcsph_boundaries)
-wcsph_add_benchmark(PrecisionBench PrecisionBench.cpp LIBS wcsph_schemes wcsph_boundaries)
+wcsph_add_benchmark(StepBench StepBench.cpp LIBS wcsph_solvers wcsph_boundaries)
+wcsph_add_benchmark(PrecisionBench PrecisionBench.cpp LIBS wcsph_solvers wcsph_boundaries)
 # Not a *Bench: a driver for peak memory (/usr/bin/time -v), determinism and precision checks.
 add_executable(stepDriver stepDriver.cpp)
-target_link_libraries(stepDriver PRIVATE wcsph_schemes wcsph_boundaries OpenMP::OpenMP_CXX)
+target_link_libraries(stepDriver PRIVATE wcsph_solvers wcsph_boundaries OpenMP::OpenMP_CXX)
 set_target_properties(stepDriver PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 add_dependencies(wcsph_benchmarks stepDriver)

@@ -141,7 +141,7 @@ const Case& theCase() {
         bench::StillChannel sc = bench::makeStillChannel(100000);
         Case k;
         k.set = std::move(sc.set);
-        const sph::SchemeParams& p = sc.params;
+        const solvers::SchemeParams& p = sc.params;
         const kernels::RenormalisedGaussian K(p.h);
         k.h = p.h;
         k.s2 = K.support2();

@@ -21,7 +21,7 @@ void BM_Step(benchmark::State& state) {
     omp_set_num_threads(threads);
     bench::StillChannel c = bench::makeStillChannel(state.range(0));
     boundaries::OpenBoundaries open(c.openParams);
-    sph::WcsphScheme scheme(c.params, c.set, &open);
+    solvers::WcsphScheme scheme(c.params, c.set, &open);
     double time = 0;
     // Two untimed steps: the first sorts the generator order and grows the scratch arrays.
     for (int s = 0; s < 2; ++s) {

@@ -10,7 +10,7 @@
 
 #include "boundaries/ChannelGeometry.hpp"
 #include "boundaries/inletOutlet/OpenBoundaries.hpp"
-#include "sph/schemes/WcsphScheme.hpp"
+#include "solvers/wcsph/WcsphScheme.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -20,7 +20,7 @@ namespace wcsph::bench {
 
 struct StillChannel {
     ParticleSet set;
-    sph::SchemeParams params;
+    solvers::SchemeParams params;
     boundaries::OpenBoundaryParams openParams;
 };
 
@@ -40,7 +40,7 @@ inline StillChannel makeStillChannel(std::int64_t nFluid, double dx = 0.001) {
     StillChannel c;
     c.set = boundaries::generateChannel(spec);
     const boundaries::Box box = boundaries::channelDomain(spec, 2 * spec.upstream.depth);
-    sph::SchemeParams& p = c.params;
+    solvers::SchemeParams& p = c.params;
     p.kernel = kernels::KernelType::renormalisedGaussian;
     p.dx = dx;
     p.h = 4.0 / 3.0 * dx;

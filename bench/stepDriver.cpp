@@ -68,7 +68,7 @@ int usage() {
 int runChannel(std::int64_t n, int steps) {
     bench::StillChannel c = bench::makeStillChannel(n);
     boundaries::OpenBoundaries open(c.openParams);
-    sph::WcsphScheme scheme(c.params, c.set, &open);
+    solvers::WcsphScheme scheme(c.params, c.set, &open);
     double time = 0;
     auto step = [&] {
         const double dt = scheme.stableDeltaT(time);
@@ -90,7 +90,7 @@ int runChannel(std::int64_t n, int steps) {
                 steps, omp_get_max_threads());
     std::printf("wall %.3f s, %.4g particle-steps/s, %.4g interactions/s, %.1f ns/particle-step\n",
                 wall, ps / wall, in / wall, 1e9 * wall / ps);
-    const sph::SchemeTimers& t = scheme.timers();
+    const solvers::SchemeTimers& t = scheme.timers();
     std::printf("timers: neighbours %.3f forces %.3f boundaries %.3f integration %.3f s\n",
                 t.neighbours, t.forces, t.boundaries, t.integration);
     std::printf("peak RSS %.1f MiB = %.0f bytes per particle (set %zu B, scratch %zu B)\n",
@@ -141,7 +141,7 @@ int runTank(double dx, double endTime, bool single) {
     t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
     ParticleSet ps = boundaries::generateTank(t);
     const boundaries::Box box = boundaries::tankDomain(t);
-    sph::SchemeParams p;
+    solvers::SchemeParams p;
     p.dx = dx;
     p.h = 4.0 / 3.0 * dx;
     p.eos.c0 = t.fluid.c0;
@@ -149,7 +149,7 @@ int runTank(double dx, double endTime, bool single) {
     p.hi = box.max;
     p.minDeltaT = 1e-6 * p.cfl * p.h / p.eos.c0;
     p.singleFields = single;
-    sph::WcsphScheme scheme(p, ps);
+    solvers::WcsphScheme scheme(p, ps);
     double time = 0;
     long steps = 0;
     const auto t0 = std::chrono::steady_clock::now();

@@ -1,3 +1,3 @@
-# kernels/, physics/, integration/: no dependency on io/ (style.md 2.1).
-# schemes/ is its own target (it sits above boundaries).
-wcsph_library(wcsph_sph DIRS kernels physics integration DEPS wcsph_particles)
+# kernels/, physics/, integration/, neighbours/: nothing above them (doc/architecture.md:
+# kernels and physics need only core; neighbours and integration add particles).
+wcsph_library(wcsph_sph DIRS kernels physics integration neighbours DEPS wcsph_particles)

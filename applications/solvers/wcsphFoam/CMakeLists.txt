@@ -1,4 +1,4 @@
 add_executable(wcsphFoam wcsphFoam.cpp SolverSettings.cpp SolverOutput.cpp)
-target_link_libraries(wcsphFoam PRIVATE wcsph_schemes wcsph_fields wcsph_case wcsph_dictionary
+target_link_libraries(wcsphFoam PRIVATE wcsph_solvers wcsph_fields wcsph_case wcsph_dictionary
                                         wcsph_core)
 install(TARGETS wcsphFoam DESTINATION bin)

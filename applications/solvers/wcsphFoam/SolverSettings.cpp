@@ -51,7 +51,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
                        "densityBand", "skin", "writeVTK", "wallCheckInterval",
                        "fieldPrecision"});
 
-    sph::SchemeParams& p = s.scheme;
+    solvers::SchemeParams& p = s.scheme;
     const std::string kernel = schemes.getChoiceOrDefault(
         "kernel", kernels::kernelNames(), kernels::RenormalisedGaussian::name);
     p.kernel = kernel == kernels::WendlandC2::name ? kernels::KernelType::wendlandC2

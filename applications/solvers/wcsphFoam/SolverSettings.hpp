@@ -6,14 +6,14 @@
 #include "boundaries/inletOutlet/OpenBoundaries.hpp"
 #include "io/case/Time.hpp"
 #include "io/dictionary/Dictionary.hpp"
-#include "sph/schemes/WcsphScheme.hpp"
+#include "solvers/wcsph/WcsphScheme.hpp"
 
 #include <filesystem>
 
 namespace wcsph::solver {
 
 struct Settings {
-    sph::SchemeParams scheme;
+    solvers::SchemeParams scheme;
     boundaries::OpenBoundaryParams open;
     bool writeVTK = false;
 };

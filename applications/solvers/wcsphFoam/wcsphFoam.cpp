@@ -12,7 +12,7 @@
 #include "io/dictionary/Dictionary.hpp"
 #include "io/fields/ParticleFields.hpp"
 #include "io/fields/VtkWriter.hpp"
-#include "sph/schemes/WcsphScheme.hpp"
+#include "solvers/wcsph/WcsphScheme.hpp"
 
 #include <omp.h>
 #include <sys/resource.h>
@@ -80,7 +80,7 @@ int run(Args& args) {
     io::TimeFolder::removeStale(caseDir);
 
     const solver::Settings settings = solver::readSettings(caseDir, controlDict);
-    const sph::SchemeParams& sp = settings.scheme;
+    const solvers::SchemeParams& sp = settings.scheme;
 
     std::cout << "Reading particles from " << runTime.startName() << "/particles" << std::endl;
     ParticleSet ps = io::readParticles(runTime.startPath() / "particles");
@@ -115,7 +115,7 @@ int run(Args& args) {
                   << " m/s, level " << open.params().outflow.depth << " m\n";
     }
 
-    sph::WcsphScheme scheme(sp, ps, &open);
+    solvers::WcsphScheme scheme(sp, ps, &open);
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);

@@ -1,6 +1,6 @@
 #include "boundaries/ChannelGeometry.hpp"
 #include "boundaries/inletOutlet/OpenBoundaries.hpp"
-#include "sph/schemes/WcsphScheme.hpp"
+#include "solvers/wcsph/WcsphScheme.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@ struct Channel {
     boundaries::ChannelSpec spec;
     ParticleSet ps;
     boundaries::OpenBoundaryParams open;
-    sph::SchemeParams scheme;
+    solvers::SchemeParams scheme;
 };
 
 Channel makeChannel() {
@@ -56,7 +56,7 @@ TEST(OpenBoundaries, BookkeepingOverManySteps) {
     const std::size_t n0 = nonWall(c.ps);
     const std::size_t inlet0 = c.ps.count(ParticleKind::inlet);
     const std::size_t walls0 = c.ps.count(ParticleKind::wall);
-    sph::WcsphScheme scheme(c.scheme, c.ps, &open);
+    solvers::WcsphScheme scheme(c.scheme, c.ps, &open);
     double t = 0;
     while (t < 0.06) {
         const double dt = scheme.stableDeltaT(t);
@@ -94,7 +94,7 @@ TEST(OpenBoundaries, Deterministic) {
         Channel c = makeChannel();
         boundaries::OpenBoundaries open(c.open);
         open.setNextId(c.ps.nextId());
-        sph::WcsphScheme scheme(c.scheme, c.ps, &open);
+        solvers::WcsphScheme scheme(c.scheme, c.ps, &open);
         double t = 0;
         for (int s = 0; s < 150; ++s) {
             const double dt = scheme.stableDeltaT(t);

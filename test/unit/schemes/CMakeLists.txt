@@ -1,1 +1,1 @@
-wcsph_add_unit_test(schemeTest SchemeTest.cpp LIBS wcsph_schemes wcsph_boundaries)
+wcsph_add_unit_test(schemeTest SchemeTest.cpp LIBS wcsph_solvers wcsph_boundaries)

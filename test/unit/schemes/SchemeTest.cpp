@@ -1,7 +1,8 @@
 #include "boundaries/ChannelGeometry.hpp"
 #include "boundaries/walls/GhostWalls.hpp"
 #include "particles/CellList.hpp"
-#include "sph/schemes/WcsphScheme.hpp"
+#include "solvers/wcsph/WcsphScheme.hpp"
+#include "sph/physics/FluidPair.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +15,8 @@ using namespace wcsph;
 
 namespace {
 
-sph::SchemeParams tankParams(double dx, double c0, const boundaries::Box& box) {
-    sph::SchemeParams p;
+solvers::SchemeParams tankParams(double dx, double c0, const boundaries::Box& box) {
+    solvers::SchemeParams p;
     p.dx = dx;
     p.h = 4.0 / 3.0 * dx;
     p.eos.rho0 = 1000;
@@ -62,7 +63,7 @@ TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
                    100 * (rho - 1000), 1000 * dx * dx, ParticleKind::fluid, id++);
         }
     }
-    sph::SchemeParams p;
+    solvers::SchemeParams p;
     p.dx = dx;
     p.h = 4.0 / 3.0 * dx;
     p.eos.c0 = 10;
@@ -70,7 +71,7 @@ TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
     p.lo = Vector2(-0.05, -0.05);
     p.hi = Vector2(0.07, 0.07);
     p.densityBand = 0.5;
-    sph::WcsphScheme scheme(p, ps);
+    solvers::WcsphScheme scheme(p, ps);
     const Vector2 m0 = totalMomentum(ps);
     double scale = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -90,8 +91,8 @@ TEST(WcsphScheme, CoarseHydrostaticTankStaysAtRest) {
     const boundaries::TankSpec t = coarseTank();
     ParticleSet ps = boundaries::generateTank(t);
     const boundaries::Box box = boundaries::tankDomain(t);
-    sph::SchemeParams p = tankParams(t.dx, t.fluid.c0, box);
-    sph::WcsphScheme scheme(p, ps);
+    solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, box);
+    solvers::WcsphScheme scheme(p, ps);
     double time = 0;
     while (time < 0.5) {
         const double dt = scheme.stableDeltaT(time);
@@ -125,7 +126,7 @@ bool isFloat(double v) { return static_cast<double>(static_cast<float>(v)) == v;
 
 /// The coarse tank with a random velocity field (so every field moves), stepped 'steps'
 /// times.
-ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
+ParticleSet steppedTank(const solvers::SchemeParams* override, int steps) {
     const boundaries::TankSpec t = coarseTank();
     ParticleSet ps = boundaries::generateTank(t);
     std::mt19937 rng(7);
@@ -135,9 +136,9 @@ ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
             ps.velocity[i] = Vector2(du(rng), du(rng));
         }
     }
-    const sph::SchemeParams p =
+    const solvers::SchemeParams p =
         override ? *override : tankParams(t.dx, t.fluid.c0, boundaries::tankDomain(t));
-    sph::WcsphScheme scheme(p, ps);
+    solvers::WcsphScheme scheme(p, ps);
     double time = 0;
     for (int s = 0; s < steps; ++s) {
         const double dt = scheme.stableDeltaT(time);
@@ -147,9 +148,9 @@ ParticleSet steppedTank(const sph::SchemeParams* override, int steps) {
     return ps;
 }
 
-sph::SchemeParams coarseTankParams(bool single) {
+solvers::SchemeParams coarseTankParams(bool single) {
     const boundaries::TankSpec t = coarseTank();
-    sph::SchemeParams p = tankParams(t.dx, t.fluid.c0, boundaries::tankDomain(t));
+    solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, boundaries::tankDomain(t));
     p.singleFields = single;
     return p;
 }
@@ -159,7 +160,7 @@ sph::SchemeParams coarseTankParams(bool single) {
 // fieldPrecision single: after a step every velocity, density and pressure (fluid and walls)
 // is a float; positions are not rounded. fieldPrecision double is the default, bitwise.
 TEST(WcsphScheme, SingleFieldsAreFloatAfterAStep) {
-    const sph::SchemeParams single = coarseTankParams(true);
+    const solvers::SchemeParams single = coarseTankParams(true);
     const ParticleSet ps = steppedTank(&single, 3);
     std::size_t notFloatX = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -172,7 +173,7 @@ TEST(WcsphScheme, SingleFieldsAreFloatAfterAStep) {
     EXPECT_GT(notFloatX, 0u) << "positions must stay double";
 
     const ParticleSet byDefault = steppedTank(nullptr, 3);
-    const sph::SchemeParams dbl = coarseTankParams(false);
+    const solvers::SchemeParams dbl = coarseTankParams(false);
     const ParticleSet explicitDouble = steppedTank(&dbl, 3);
     ASSERT_EQ(byDefault.size(), explicitDouble.size());
     ASSERT_EQ(byDefault.size(), ps.size());
@@ -239,51 +240,60 @@ TEST(Physics, LinearEquationOfState) {
     EXPECT_NEAR(sph::density(sph::pressure(1003.25, e), e), 1003.25, 1e-12);
 }
 
+namespace {
+
+/// The pair terms of i and its one neighbour j, from the solver's pair function.
+sph::FluidSums<double> onePair(const kernels::RenormalisedGaussian& K, const Vector2& xi,
+                               const Vector2& xj, const sph::PairState<double>& si,
+                               const sph::PairState<double>& sj, double Vj,
+                               const sph::FluidPairParams<double>& c) {
+    const Vector2 r = xi - xj;
+    const double r2 = r.squaredNorm();
+    sph::FluidSums<double> s;
+    sph::fluidPair(si, sj, r.x(), r.y(), r2, K.F(r2) * Vj, kernels::simd::AllLanes{}, c, s);
+    return s;
+}
+
+} // namespace
+
 TEST(Physics, PairForcesAreAntisymmetric) {
     const kernels::RenormalisedGaussian K(0.0013);
     const Vector2 xi(0.001, 0.002), xj(0.0021, 0.0013);
-    const Vector2 ui(0.3, -0.1), uj(-0.2, 0.05);
-    const double mi = 1.1e-3, mj = 0.9e-3, rhoI = 1002, rhoJ = 998, pI = 200, pJ = -200;
-    auto force = [&](const Vector2& xa, const Vector2& xb, const Vector2& ua, const Vector2& ub,
-                     double ma, double mb, double ra, double rb, double pa, double pb) {
-        const Vector2 r = xa - xb;
-        const double r2 = r.squaredNorm();
-        const Vector2 gradW = r * K.F(r2);
-        const double eta2 = 0.01 * K.h() * K.h();
-        // m_a * (pressure + viscous acceleration) with Vb = mb / rb.
-        const Vector2 aP = sph::pressureTerm(pa, pb, gradW, mb / rb) / ra;
-        const Vector2 aV = sph::viscousPi(ua - ub, r, r2, eta2) * (mb / rb) * gradW / ra;
-        return Vector2(ma * (aP + aV));
+    const double mi = 1.1e-3, mj = 0.9e-3;
+    const sph::PairState<double> si{0.3, -0.1, 1002, 200}, sj{-0.2, 0.05, 998, -200};
+    sph::FluidPairParams<double> c;
+    c.eta2 = 0.01 * K.h() * K.h();
+    c.viscCoeff = 1; // pressure plus viscous acceleration, no gravity
+    c.gy = 0;
+    auto force = [&](const Vector2& xa, const Vector2& xb, const sph::PairState<double>& sa,
+                     const sph::PairState<double>& sb, double ma, double mb) {
+        const sph::FluidRates<double> r = sph::fluidRates(sa, onePair(K, xa, xb, sa, sb, mb / sb.rho, c), c);
+        return Vector2(ma * Vector2(r.ax, r.ay));
     };
-    const Vector2 fij = force(xi, xj, ui, uj, mi, mj, rhoI, rhoJ, pI, pJ);
-    const Vector2 fji = force(xj, xi, uj, ui, mj, mi, rhoJ, rhoI, pJ, pI);
+    const Vector2 fij = force(xi, xj, si, sj, mi, mj);
+    const Vector2 fji = force(xj, xi, sj, si, mj, mi);
     EXPECT_GT(fij.norm(), 0);
     EXPECT_NEAR((fij + fji).norm(), 0.0, 1e-15 * fij.norm());
 }
 
 TEST(Physics, ContinuityAndDiffusionSigns) {
     const kernels::RenormalisedGaussian K(0.0013);
-    const Vector2 rIJ(-0.001, 0); // j to the right of i
-    const double r2 = rIJ.squaredNorm();
-    const Vector2 gradW = rIJ * K.F(r2);
+    const Vector2 xi(0, 0), xj(0.001, 0); // j to the right of i
+    sph::FluidPairParams<double> c;
+    c.eta2 = 0.01 * K.h() * K.h();
     // i moving towards j: density of i grows.
-    EXPECT_GT(sph::continuityTerm(Vector2(0.1, 0), gradW, 1e-6), 0);
+    EXPECT_GT(onePair(K, xi, xj, {0.1, 0, 1000, 0}, {0, 0, 1000, 0}, 1e-6, c).div, 0);
     // Diffusion moves density from the denser particle to the lighter one.
-    sph::PairParams pp;
-    pp.eta2 = 0.01 * K.h() * K.h();
-    pp.diffCoeff = 2 * 0.1 * K.h() * 10;
-    pp.hydroCoeff = 1000 / 100.0;
-    pp.hydrostaticDiffusion = false;
-    EXPECT_GT(sph::diffusionTerm(1000, 1001, rIJ, r2, K.F(r2), 1e-6, pp), 0);
-    EXPECT_LT(sph::diffusionTerm(1001, 1000, rIJ, r2, K.F(r2), 1e-6, pp), 0);
+    EXPECT_GT(onePair(K, xi, xj, {0, 0, 1000, 0}, {0, 0, 1001, 0}, 1e-6, c).diff, 0);
+    EXPECT_LT(onePair(K, xi, xj, {0, 0, 1001, 0}, {0, 0, 1000, 0}, 1e-6, c).diff, 0);
     // Fourtakas form: a hydrostatic density difference diffuses nothing.
-    pp.hydrostaticDiffusion = true;
-    const Vector2 rV(0, 0.001); // i above j
-    const double rhoJ = 1000, rhoI = rhoJ - pp.hydroCoeff * 9.81 * 0.001; // hydrostatic
-    const double F = K.F(rV.squaredNorm());
-    const double withCorrection = sph::diffusionTerm(rhoI, rhoJ, rV, rV.squaredNorm(), F, 1e-6, pp);
-    pp.hydrostaticDiffusion = false;
-    const double without = sph::diffusionTerm(rhoI, rhoJ, rV, rV.squaredNorm(), F, 1e-6, pp);
+    const double hydroCoeff = 1000 / 100.0;
+    const Vector2 above(0, 0.001), below(0, 0); // i above j
+    const double rhoJ = 1000, rhoI = rhoJ - hydroCoeff * 9.81 * 0.001; // hydrostatic
+    const sph::PairState<double> si{0, 0, rhoI, 0}, sj{0, 0, rhoJ, 0};
+    const double without = onePair(K, above, below, si, sj, 1e-6, c).diff;
+    c.hgy = hydroCoeff * -9.81;
+    const double withCorrection = onePair(K, above, below, si, sj, 1e-6, c).diff;
     EXPECT_GT(std::abs(without), 0);
     EXPECT_LT(std::abs(withCorrection), 1e-9 * std::abs(without));
 }
@@ -314,7 +324,7 @@ TEST(GhostWalls, FreeSlipMirrorsNormalVelocityAndCarriesHydrostatics) {
         }
     }
     boundaries::WallParams wp;
-    wp.c0 = 10;
+    wp.eos.c0 = 10;
     boundaries::updateGhostWalls(ps, cells, K, wp, walls);
     int checked = 0;
     for (std::uint32_t k : walls) {

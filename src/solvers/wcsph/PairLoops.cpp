@@ -1,0 +1,68 @@
+#include "solvers/wcsph/PairLoops.hpp"
+
+#include "boundaries/walls/GhostWalls.hpp"
+#include "sph/neighbours/NeighbourLoop.hpp"
+
+namespace wcsph::solvers {
+
+namespace {
+
+sph::FluidPairParams<double> fluidPairParams(const SchemeParams& p, Scalar support2) {
+    sph::FluidPairParams<double> c;
+    c.s2 = support2;
+    c.eta2 = 0.01 * p.h * p.h;
+    c.viscCoeff = p.alpha * p.h * p.eos.c0 * p.eos.rho0;
+    c.diffCoeff = p.diffusion == sph::DensityDiffusion::none ? 0.0 : 2.0 * p.delta * p.h * p.eos.c0;
+    if (p.diffusion == sph::DensityDiffusion::fourtakas) {
+        const Scalar hydroCoeff = p.eos.rho0 / (p.eos.c0 * p.eos.c0);
+        c.hgx = hydroCoeff * p.g.x();
+        c.hgy = hydroCoeff * p.g.y();
+    }
+    c.gx = p.g.x();
+    c.gy = p.g.y();
+    c.h = p.h;
+    return c;
+}
+
+template <class Kernel> class KernelPairLoops final : public PairLoops {
+public:
+    explicit KernelPairLoops(const SchemeParams& p)
+        : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip} {}
+
+    ForceMax forces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                    sph::ParticleRates& rates) const override {
+        const FluidForces<Kernel> body{a,  cells, kind, K_, fc_, rates.acceleration.data(),
+                                       rates.densityRate.data()};
+        return force_(body, static_cast<std::ptrdiff_t>(a.size()));
+    }
+
+    void walls(ParticleSet& ps, const PairArrays& a, const CellList& cells,
+               const std::vector<std::uint32_t>& walls) const override {
+        const boundaries::GhostWallUpdate<Kernel> body{ps, a, cells, K_, wp_, walls.data()};
+        wall_(body, static_cast<std::ptrdiff_t>(walls.size()));
+    }
+
+    Scalar support() const override { return K_.support(); }
+    Scalar support2() const override { return K_.support2(); }
+
+private:
+    Kernel K_;
+    sph::FluidPairParams<double> fc_;
+    boundaries::WallParams wp_;
+    sph::NeighbourLoop<FluidForces<Kernel>> force_;
+    sph::NeighbourLoop<boundaries::GhostWallUpdate<Kernel>> wall_;
+};
+
+} // namespace
+
+std::unique_ptr<PairLoops> makePairLoops(const SchemeParams& params) {
+    switch (params.kernel) {
+    case kernels::KernelType::wendlandC2:
+        return std::make_unique<KernelPairLoops<kernels::WendlandC2>>(params);
+    case kernels::KernelType::renormalisedGaussian:
+        break;
+    }
+    return std::make_unique<KernelPairLoops<kernels::RenormalisedGaussian>>(params);
+}
+
+} // namespace wcsph::solvers

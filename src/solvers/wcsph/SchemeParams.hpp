@@ -1,0 +1,44 @@
+#pragma once
+/// \file SchemeParams.hpp
+/// \brief What the WCSPH scheme is built from (read from sphSchemes and
+/// physicalProperties by the solver application), and what it measures.
+
+#include "boundaries/walls/GhostWalls.hpp"
+#include "core/Types.hpp"
+#include "sph/kernels/KernelType.hpp"
+#include "sph/physics/EquationOfState.hpp"
+#include "sph/physics/FluidPair.hpp"
+
+namespace wcsph::solvers {
+
+struct SchemeParams {
+    kernels::KernelType kernel = kernels::KernelType::renormalisedGaussian;
+    Scalar dx = 0.001;           ///< particle spacing [m]
+    Scalar h = 0.001 * 4 / 3.0;  ///< smoothing length [m]
+    sph::EosParams eos;          ///< rho0 [kg/m3], c0 [m/s]
+    Vector2 g = Vector2(0, -9.81);
+    Scalar alpha = 0.02;         ///< artificial viscosity
+    sph::DensityDiffusion diffusion = sph::DensityDiffusion::fourtakas;
+    Scalar delta = 0.1;          ///< density-diffusion coefficient
+    Scalar cfl = 0.2;            ///< CFL number
+    boundaries::WallSlip slip = boundaries::WallSlip::freeSlip;
+    Vector2 lo = Vector2(-1, -1); ///< domain box (cell grid) [m]
+    Vector2 hi = Vector2(1, 1);
+    Scalar densityBand = 0.1;    ///< |rho/rho0 - 1| above this stops the run
+    Scalar skin = 0.1;           ///< Verlet skin of the cells, fraction of h
+    Scalar minDeltaT = 0;        ///< a step below this stops the run (time step collapse)
+    int wallCheckInterval = 50;  ///< steps between checks for fluid that crossed a wall
+    /// sphSchemes 'fieldPrecision single': velocity, rho and p stored as float
+    /// (sph/integration/FieldPrecision.hpp); false: bitwise the plain scheme.
+    bool singleFields = false;
+};
+
+/// Wall-clock seconds spent in each part of the step.
+struct SchemeTimers {
+    double neighbours = 0;
+    double forces = 0;
+    double boundaries = 0;
+    double integration = 0;
+};
+
+} // namespace wcsph::solvers

@@ -1,0 +1,36 @@
+#pragma once
+/// \file StateCheck.hpp
+/// \brief The divergence checks of the scheme: they stop a broken run in its first step
+/// with the particle named (DivergenceError, with 'time' in the message).
+
+#include "core/Types.hpp"
+#include "particles/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace wcsph::solvers {
+
+struct StateCheckParams {
+    Vector2 lo, hi;       ///< domain box [m]
+    Scalar rho0 = 1000;   ///< [kg/m3]
+    Scalar densityBand = 0.1; ///< |rho/rho0 - 1| above this fails (fluid)
+    Scalar dx = 0.001;    ///< particle spacing [m]
+    Scalar support2 = 0;  ///< kernel support^2: the wall search radius [m2]
+};
+
+class StateCheck {
+public:
+    explicit StateCheck(const StateCheckParams& p) : p_(p) {}
+    /// NaN/Inf, particle outside the domain box, fluid density out of band.
+    void checkState(const ParticleSet& ps, Scalar time) const;
+    /// A fluid particle is across a wall when it lies more than half a spacing behind the
+    /// wall surface of its nearest ghost particle (surface point halfway to the mirror node,
+    /// normal towards the node). Touching the wall is not crossing it: in a violent impact a
+    /// fluid particle can graze the surface (seen: 0.02 dx below it) and be pushed back.
+    /// 'cells' must describe the current order of 'ps'.
+    void checkWalls(const ParticleSet& ps, const CellList& cells, Scalar time) const;
+
+private:
+    StateCheckParams p_;
+};
+
+} // namespace wcsph::solvers

@@ -1,0 +1,153 @@
+#include "solvers/wcsph/WcsphScheme.hpp"
+
+#include "core/Error.hpp"
+#include "solvers/wcsph/PairLoops.hpp"
+#include "solvers/wcsph/ScopedTimer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wcsph::solvers {
+
+namespace {
+
+/// Four columns per cell: each row range spans 2.25 instead of 3 cell widths, 25% fewer
+/// candidates for the vector loops (measured: doc/performance.md).
+constexpr int cellColumns = 4;
+
+} // namespace
+
+WcsphScheme::WcsphScheme(const SchemeParams& p, ParticleSet& ps,
+                         boundaries::OpenBoundaries* open)
+    : params_(p), ps_(ps), open_(open && open->active() ? open : nullptr),
+      loops_(makePairLoops(p)),
+      cells_(p.lo, p.hi, loops_->support() + p.skin * p.h, cellColumns), integrator_(p.eos),
+      precision_(p.singleFields), criteria_{p.h, p.eos.c0, p.cfl, p.skin, p.minDeltaT},
+      check_({p.lo, p.hi, p.eos.rho0, p.densityBand, p.dx, loops_->support2()}) {}
+
+WcsphScheme::~WcsphScheme() = default;
+
+Scalar WcsphScheme::stableDeltaT(Scalar time) {
+    sortByCell();
+    checkState(time);
+    imposeBoundaries();
+    const sph::ForceExtremes rates = computeForces(); // at t^n
+    const Scalar dt = criteria_.deltaT(rates, time, info_);
+    evaluated_ = true;
+    return dt;
+}
+
+void WcsphScheme::step(Scalar dt) {
+    if (!evaluated_) {
+        throw Error("WcsphScheme::step called without stableDeltaT");
+    }
+    evaluated_ = false;
+    predictor(dt);       // fluid and buffers to t^{n+1/2}, with the rates at t^n
+    imposeBoundaries();  // buffers and walls at t^{n+1/2}
+    computeForces();     // rates at t^{n+1/2}
+    corrector(dt);       // fluid and buffers from t^n to t^{n+1}
+    transferBuffers();   // inlet -> fluid -> outlet: create, convert, remove
+    ++steps_;
+}
+
+/// The wall check outside stableDeltaT (before a write): the bins of the last stableDeltaT
+/// are stale once the buffers have created or removed particles, so sort again first. The
+/// counting sort is stable, and the next stableDeltaT sorts the same positions to the same
+/// order, so this changes no result.
+void WcsphScheme::checkWalls(Scalar time) {
+    sortByCell();
+    check_.checkWalls(ps_, cells_, time);
+}
+
+/// Bin the particles, put them in cell order, list the walls.
+void WcsphScheme::sortByCell() {
+    const ScopedTimer timer(timers_.neighbours);
+    const std::size_t outside = cells_.build(ps_.position);
+    (void)outside; // reported by checkState with the particle named
+    ps_.permute(cells_.order());
+    wallIndex_.clear();
+    nFluid_ = 0;
+    for (std::size_t i = 0; i < ps_.size(); ++i) {
+        if (ps_.kind[i] == ParticleKind::wall) {
+            wallIndex_.push_back(static_cast<std::uint32_t>(i));
+        }
+        nFluid_ += ps_.kind[i] == ParticleKind::fluid;
+    }
+    rates_.resize(ps_.size());
+}
+
+void WcsphScheme::checkState(Scalar time) {
+    const ScopedTimer timer(timers_.boundaries);
+    check_.checkState(ps_, time);
+    if (params_.wallCheckInterval > 0 && steps_ % params_.wallCheckInterval == 0) {
+        check_.checkWalls(ps_, cells_, time);
+    }
+}
+
+/// Buffers impose their state, then the walls mirror the fluid and buffers: pack all, update
+/// the walls from the packed copy, then refresh the walls' entries for the forces.
+void WcsphScheme::imposeBoundaries() {
+    const ScopedTimer timer(timers_.boundaries);
+    if (open_) {
+        open_->impose(ps_);
+    }
+    // Every particle (buffers just imposed, the fluid just integrated, particles the buffers
+    // created or converted, the initial state) at the field precision before the walls
+    // read it.
+    precision_.store(ps_);
+    pairs_.pack(ps_);
+    loops_->walls(ps_, pairs_, cells_, wallIndex_);
+    precision_.store(ps_, wallIndex_);
+    pairs_.repack(ps_, wallIndex_);
+}
+
+/// Rates of every fluid particle from the state packed by imposeBoundaries(); others get
+/// zero.
+sph::ForceExtremes WcsphScheme::computeForces() {
+    const ScopedTimer timer(timers_.forces);
+    const ForceMax m = loops_->forces(pairs_, cells_, ps_.kind.data(), rates_);
+    // Buffer particles move at their imposed speed: they bound the step too.
+    double maxU2 = m.u2;
+    for (std::size_t i = 0; i < ps_.size(); ++i) {
+        if (ps_.kind[i] == ParticleKind::inlet || ps_.kind[i] == ParticleKind::outlet) {
+            maxU2 = std::max(maxU2, ps_.velocity[i].squaredNorm());
+        }
+    }
+    interactions_ += m.count;
+    return {std::sqrt(m.a2), m.visc, std::sqrt(maxU2)};
+}
+
+void WcsphScheme::predictor(Scalar dt) {
+    const ScopedTimer timer(timers_.integration);
+    integrator_.predict(ps_, rates_, dt);
+    if (open_) {
+        open_->advect(ps_, integrator_.positionAtStart(), 0.5 * dt);
+    }
+}
+
+void WcsphScheme::corrector(Scalar dt) {
+    const ScopedTimer timer(timers_.integration);
+    integrator_.correct(ps_, rates_, dt);
+    if (open_) {
+        open_->advect(ps_, integrator_.positionAtStart(), dt);
+    }
+    particleSteps_ += nFluid_;
+}
+
+/// The transfers copy the imposed (stored) state of buffer particles; the fluid is stored
+/// at the field precision here, at the end of the step, as the writers see it.
+void WcsphScheme::transferBuffers() {
+    const ScopedTimer timer(timers_.integration);
+    if (open_) {
+        open_->transfer(ps_);
+    }
+    precision_.store(ps_);
+}
+
+std::size_t WcsphScheme::scratchBytes() const {
+    return integrator_.bytes() + rates_.bytes() + pairs_.bytes() +
+           wallIndex_.capacity() * sizeof(std::uint32_t) +
+           3 * ps_.size() * sizeof(std::uint32_t); // cell list order and scatter
+}
+
+} // namespace wcsph::solvers

@@ -1,0 +1,95 @@
+#pragma once
+/// \file WcsphScheme.hpp
+/// \brief The WCSPH solver: one symplectic step of the whole particle set, as a library
+/// class with its steps as methods (OpenFOAM-dev's applications/modules idea).
+///
+/// A step, as WcsphScheme.cpp reads:
+///   stableDeltaT():  sort by cell -> check the state -> buffers impose their state, walls
+///                    mirror the fluid -> forces at t^n -> dt from the CFL and force criteria
+///   step(dt):        predictor (dt/2) -> walls and buffers at t^{n+1/2} -> forces
+///                    -> corrector (dt) -> buffer transfers (create/convert/remove)
+/// Two force evaluations per step (Leimkuhler's two-stage symplectic scheme as in
+/// DualSPHysics, physics.md 4.1). Gather form: every particle sums over its own neighbours and
+/// writes only itself, so OpenMP threads never race and the result does not depend on the
+/// thread count.
+
+#include "boundaries/inletOutlet/OpenBoundaries.hpp"
+#include "core/Types.hpp"
+#include "particles/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+#include "solvers/wcsph/SchemeParams.hpp"
+#include "solvers/wcsph/StateCheck.hpp"
+#include "sph/integration/FieldPrecision.hpp"
+#include "sph/integration/ParticleRates.hpp"
+#include "sph/integration/SymplecticIntegrator.hpp"
+#include "sph/integration/TimeStepCriteria.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace wcsph::solvers {
+
+using sph::StepInfo;
+class PairLoops;
+
+class WcsphScheme {
+public:
+    WcsphScheme(const SchemeParams& params, ParticleSet& particles,
+                boundaries::OpenBoundaries* open = nullptr);
+    ~WcsphScheme();
+    WcsphScheme(const WcsphScheme&) = delete;
+    WcsphScheme& operator=(const WcsphScheme&) = delete;
+
+    /// First force evaluation of the step at the current state; returns CFL * min criteria.
+    /// Throws DivergenceError (with 'time' in the message) if the state is broken.
+    Scalar stableDeltaT(Scalar time);
+    /// Complete the step begun by stableDeltaT().
+    void step(Scalar dt);
+    /// Throws DivergenceError if a fluid particle lies behind a wall. Run every
+    /// wallCheckInterval steps by stableDeltaT(); the solver also calls it before it writes
+    /// a time folder, so that no written state holds a particle across a wall. Sorts the
+    /// particles by cell first (as the next stableDeltaT would: no result changes).
+    void checkWalls(Scalar time);
+
+    const SchemeParams& params() const { return params_; }
+    const SchemeTimers& timers() const { return timers_; }
+    const StepInfo& info() const { return info_; }
+    /// Neighbour interactions (one particle seeing one neighbour in one evaluation).
+    std::uint64_t interactions() const { return interactions_; }
+    /// Fluid particle-steps done.
+    std::uint64_t particleSteps() const { return particleSteps_; }
+    /// Bytes of the scheme's own scratch arrays.
+    std::size_t scratchBytes() const;
+
+private:
+    void sortByCell();
+    void checkState(Scalar time);
+    void imposeBoundaries();
+    sph::ForceExtremes computeForces();
+    void predictor(Scalar dt);
+    void corrector(Scalar dt);
+    void transferBuffers();
+
+    SchemeParams params_;
+    ParticleSet& ps_;
+    boundaries::OpenBoundaries* open_; ///< null: no buffers
+    std::unique_ptr<PairLoops> loops_;
+    CellList cells_;
+    std::vector<std::uint32_t> wallIndex_; ///< the wall particles, in the sorted order
+    PairArrays pairs_;                     ///< flat copies of the state for the pair loops
+    sph::ParticleRates rates_;             ///< of the last force evaluation
+    sph::SymplecticIntegrator integrator_;
+    sph::FieldPrecision precision_;
+    sph::TimeStepCriteria criteria_;
+    StateCheck check_;
+    SchemeTimers timers_;
+    StepInfo info_;
+    std::uint64_t interactions_ = 0;
+    std::uint64_t particleSteps_ = 0;
+    std::uint64_t steps_ = 0;
+    std::size_t nFluid_ = 0;
+    bool evaluated_ = false; ///< stableDeltaT ran, step may follow
+};
+
+} // namespace wcsph::solvers

@@ -1,0 +1,75 @@
+#pragma once
+/// \file RenormalisedGaussian.hpp
+/// \brief The truncated, shifted and renormalised Gaussian kernel (support 3h).
+
+#include "sph/kernels/ExpNonPositive.hpp"
+#include "sph/kernels/Simd.hpp"
+#include "sph/kernels/SupportCut.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <type_traits>
+
+// The vector types are only ever used inside inline functions: no ABI crosses a call.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace wcsph::kernels {
+
+/// Gaussian truncated at 3h and shifted so that W(3h) = 0 (C0-continuous), normalised to
+/// integrate to exactly 1 on its support (physics.md 3.1):
+///   W = [exp(-q^2) - e^-9] / (pi h^2 (1 - 10 e^-9)),  q = r/h <= 3.
+/// The gradient is that of the shifted function: dW/dr = -2 r/h^2 exp(-q^2) / norm.
+class RenormalisedGaussian : public SupportCut<RenormalisedGaussian> {
+public:
+    static constexpr const char* name = "renormalisedGaussian";
+    static constexpr double qMax = 3.0;
+
+    /// The cut is widened by a relative 1e-10 so that lattice nodes lying exactly on the
+    /// support circle (4 dx at h = 4/3 dx) are always inside, whatever the round-off: F does
+    /// not vanish at 3h (the kernel is C0), so including them or not must not depend on x vs y.
+    explicit RenormalisedGaussian(double h)
+        : h_(h), invH2_(1.0 / (h * h)), support_(qMax * h),
+          support2_(qMax * qMax * h * h * (1.0 + 1e-10)) {
+        const double e9 = std::exp(-9.0);
+        norm_ = 1.0 / (std::numbers::pi * h * h * (1.0 - 10.0 * e9));
+        shift_ = e9;
+        fNorm_ = -2.0 * invH2_ * norm_;
+    }
+
+    double h() const { return h_; }
+    double support() const { return support_; }
+    double support2() const { return support2_; }
+    /// W(0), the self contribution of a particle to Shepard sums.
+    double W0() const { return norm_ * (1.0 - shift_); }
+
+    /// W inside the support (std::exp: the reference form).
+    double wInside(double r2) const {
+        const double w = std::exp(-r2 * invH2_) - shift_;
+        return w > 0 ? norm_ * w : 0.0;
+    }
+    double fInside(double r2) const { return fNorm_ * std::exp(-r2 * invH2_); }
+
+    /// W without the support test, for the masked pair loops (>= 0 for any r2); T is double
+    /// or simd::Vd<W>.
+    template <class T> [[gnu::always_inline]] T WIn(T r2) const {
+        const T w = expNonPositive(r2 * -invH2_) - shift_;
+        if constexpr (std::is_same_v<T, double>) {
+            return w > 0 ? norm_ * w : 0.0;
+        } else {
+            return simd::maxOf(w, T{}) * norm_;
+        }
+    }
+    /// F without the support test, for the masked pair loops.
+    template <class T> [[gnu::always_inline]] T FIn(T r2) const {
+        return expNonPositive(r2 * -invH2_) * fNorm_;
+    }
+
+private:
+    double h_, invH2_, support_, support2_;
+    double norm_, shift_, fNorm_;
+};
+
+} // namespace wcsph::kernels
+
+#pragma GCC diagnostic pop
