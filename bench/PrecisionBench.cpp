@@ -1,8 +1,9 @@
 /// \file PrecisionBench.cpp
 /// \brief What single precision could gain in the force pair loop (issue 5): the continuity +
-/// momentum pair sum of WcsphScheme (forceRange: divergence, pressure gradient, artificial
-/// viscosity, Fourtakas density diffusion, max |pi|, neighbour count) written once with double
-/// vectors and once with float vectors, same structure, same flags.
+/// momentum pair sum of WcsphScheme (divergence, pressure gradient, artificial viscosity,
+/// Fourtakas density diffusion, max |pi|, neighbour count) with double vectors and with float
+/// vectors: the solver's own candidate loop (sph/neighbours/Candidates.hpp) and pair function
+/// (sph/physics/FluidPair.hpp), instantiated for both, same flags.
 ///
 /// Both loops are the solver's: for each fluid particle, the 3 contiguous row ranges of a
 /// CellList (cell = support + skin, 4 columns), branch-free over 256-bit vectors of candidates
@@ -21,6 +22,9 @@
 
 #include "StillChannel.hpp"
 #include "particles/CellList.hpp"
+#include "sph/kernels/Simd.hpp"
+#include "sph/neighbours/Candidates.hpp"
+#include "sph/physics/FluidPair.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -32,53 +36,22 @@
 #include <type_traits>
 #include <vector>
 
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace {
 
 using namespace wcsph;
 
-typedef double Vd4 __attribute__((vector_size(32)));
-typedef std::int64_t Vi4 __attribute__((vector_size(32)));
-typedef float Vf8 __attribute__((vector_size(32)));
-typedef std::int32_t Vj8 __attribute__((vector_size(32)));
+using Vd4 = kernels::simd::Vd<4>;
+using Vf8 = kernels::simd::Pack<float, 8>::V;
+using Vj8 = kernels::simd::Pack<float, 8>::I;
 
-/// The vector types of one precision: 256 bits of T, and the integer mask of the same shape.
+/// The vector type of one precision: 256 bits of T.
 template <class T> struct Vec;
 template <> struct Vec<double> {
     using V = Vd4;
-    using I = Vi4;
-    static constexpr int lanes = 4;
 };
 template <> struct Vec<float> {
     using V = Vf8;
-    using I = Vj8;
-    static constexpr int lanes = 8;
 };
-
-template <class V, class T> [[gnu::always_inline]] inline V load(const T* p) {
-    V v;
-    std::memcpy(&v, p, sizeof(v));
-    return v;
-}
-template <class V, class I> [[gnu::always_inline]] inline V keep(V v, I m) {
-    return (V)((I)v & m);
-}
-template <class V> [[gnu::always_inline]] inline V maxOf(V a, V b) { return a > b ? a : b; }
-template <class V> [[gnu::always_inline]] inline auto maxLane(V v) {
-    auto m = v[0];
-    for (int l = 1; l < static_cast<int>(sizeof(V) / sizeof(v[0])); ++l) {
-        m = m > v[l] ? m : v[l];
-    }
-    return m;
-}
-template <class V> [[gnu::always_inline]] inline auto sum(V v) {
-    auto s = v[0];
-    for (int l = 1; l < static_cast<int>(sizeof(V) / sizeof(v[0])); ++l) {
-        s += v[l];
-    }
-    return s;
-}
 
 /// exp(x), x <= 0, float lanes: the same method as kernels::expNonPositive with float
 /// constants and a degree-7 polynomial.
@@ -169,81 +142,61 @@ const Case& theCase() {
     return c;
 }
 
-/// The force pair sum of every fluid particle in precision T (WcsphScheme's forceRange, with
+/// The Gaussian's gradient factor without the support test in precision T (as
+/// kernels::RenormalisedGaussian::FIn, with the float exp for float lanes).
+template <class T> struct GaussianLanes {
+    T mInvH2, fNorm;
+    template <class V> [[gnu::always_inline]] V FIn(V r2) const {
+        return expOf(r2 * mInvH2) * fNorm;
+    }
+};
+
+/// The force pair sum of every fluid particle in precision T (the solver's FluidForces with
 /// the renormalised Gaussian); returns the interactions and accumulates the rates into 'out'
 /// (kept, so that nothing is optimised away).
 template <class T>
 [[gnu::always_inline]] inline std::uint64_t pairSum(const Case& c, const Arrays<T>& a,
                                                     std::vector<T>& out) {
+    namespace simd = kernels::simd;
     using V = typename Vec<T>::V;
-    using I = typename Vec<T>::I;
-    constexpr int W = Vec<T>::lanes;
-    const T* X = a.x.data();
-    const T* Y = a.y.data();
-    const T* UX = a.ux.data();
-    const T* UY = a.uy.data();
-    const T* R = a.rho.data();
-    const T* P = a.p.data();
-    const T* VO = a.vol.data();
     // The solver widens the cut by a relative 1e-10 so that lattice nodes at exactly 4 dx
     // are always inside (the Gaussian is C0: F(3h) != 0); in float that has to be more than
     // float's round-off, or those nodes fall on either side (44.6 instead of 47.6 neighbours).
-    const T s2 = std::is_same_v<T, float> ? static_cast<T>(c.s2 * (1 + 1e-5))
-                                          : static_cast<T>(c.s2);
-    const T eta2 = static_cast<T>(c.eta2);
-    const T mInvH2 = static_cast<T>(-c.invH2), fNorm = static_cast<T>(c.fNorm);
-    const T hgy = static_cast<T>(c.hgy);
-    const T visc = static_cast<T>(c.viscCoeff), diffC = static_cast<T>(c.diffCoeff);
-    V lane{};
-    for (int l = 0; l < W; ++l) {
-        lane[l] = static_cast<T>(l);
-    }
-    using Int = std::remove_reference_t<decltype(I{}[0])>;
-    const Int absMask = std::numeric_limits<Int>::max();
+    sph::FluidPairParams<T> pc;
+    pc.s2 = std::is_same_v<T, float> ? static_cast<T>(c.s2 * (1 + 1e-5)) : static_cast<T>(c.s2);
+    pc.eta2 = static_cast<T>(c.eta2);
+    pc.viscCoeff = static_cast<T>(c.viscCoeff);
+    pc.diffCoeff = static_cast<T>(c.diffCoeff);
+    pc.hgy = static_cast<T>(c.hgy);
+    pc.gy = 0;
+    pc.h = static_cast<T>(c.h);
+    const GaussianLanes<T> K{static_cast<T>(-c.invH2), static_cast<T>(c.fNorm)};
+    const sph::FlatPositions<T> pos{a.x.data(), a.y.data()};
+    const T* VO = a.vol.data();
+    auto state = [&](std::size_t j) __attribute__((always_inline)) {
+        return sph::PairState<V>{simd::load<V>(a.ux.data() + j), simd::load<V>(a.uy.data() + j),
+                                 simd::load<V>(a.rho.data() + j), simd::load<V>(a.p.data() + j)};
+    };
     std::uint64_t count = 0;
     const std::size_t n = c.set.size();
     for (std::size_t i = 0; i < n; ++i) {
         if (c.set.kind[i] != ParticleKind::fluid) {
             continue;
         }
-        const T xi = X[i], yi = Y[i], uxi = UX[i], uyi = UY[i], rhoI = R[i], pI = P[i];
-        std::uint32_t rb[3], re[3];
-        c.cells.rowRanges(c.pos[i], rb, re);
-        V vDiv{}, vPx{}, vPy{}, vVx{}, vVy{}, vDiff{}, vPi{};
-        I vCnt{};
-        for (int row = 0; row < 3; ++row) {
-            const std::uint32_t b = rb[row], e = re[row];
-            for (std::uint32_t j = b; j < e; j += W) {
-                const I valid = lane < static_cast<T>(e - j);
-                const V rx = xi - load<V>(X + j);
-                const V ry = yi - load<V>(Y + j);
-                const V r2 = rx * rx + ry * ry;
-                const I in = (r2 < s2) & (r2 > T(0)) & valid;
-                const V FV = keep(expOf(r2 * mInvH2) * fNorm * load<V>(VO + j), in);
-                const V gx = rx * FV;
-                const V gy = ry * FV;
-                const V uxIJ = uxi - load<V>(UX + j);
-                const V uyIJ = uyi - load<V>(UY + j);
-                vDiv += uxIJ * gx + uyIJ * gy;
-                const V pSum = pI + load<V>(P + j);
-                vPx -= pSum * gx;
-                vPy -= pSum * gy;
-                const V inv = T(1) / (r2 + eta2);
-                const V piIJ = (uxIJ * rx + uyIJ * ry) * inv;
-                vVx += piIJ * gx;
-                vVy += piIJ * gy;
-                vPi = maxOf(vPi, keep(piIJ, in & absMask));
-                const V dRho = (load<V>(R + j) - rhoI) + hgy * ry;
-                vDiff += dRho * (-r2 * FV) * inv;
-                vCnt -= in;
-            }
-        }
-        const T invRho = T(1) / rhoI;
-        out[0] += invRho * (sum(vPx) + visc * sum(vVx));
-        out[1] += invRho * (sum(vPy) + visc * sum(vVy));
-        out[2] += rhoI * sum(vDiv) + diffC * sum(vDiff);
-        out[3] = std::max(out[3], maxLane(vPi));
-        count += static_cast<std::uint64_t>(sum(vCnt));
+        const sph::PairState<T> si{a.ux[i], a.uy[i], a.rho[i], a.p[i]};
+        sph::FluidSums<V> s;
+        count += sph::forEachCandidate<V, true>(
+            c.cells, c.pos[i], a.x[i], a.y[i], pos, pc.s2,
+            [&](std::uint32_t j, V rx, V ry, V r2, auto in) __attribute__((always_inline)) {
+                const V FV = simd::keep(K.FIn(r2) * simd::load<V>(VO + j), in);
+                sph::fluidPair(si, state(j), rx, ry, r2, FV, in, pc, s);
+            });
+        const sph::FluidSums<T> sum = sph::laneSums(s);
+        const sph::FluidRates<T> r = sph::fluidRates(si, sum, pc);
+        out[0] += r.ax;
+        out[1] += r.ay;
+        out[2] += r.drho;
+        out[3] = std::max(out[3], sum.piMax);
     }
     return count;
 }
