@@ -153,12 +153,7 @@ void PairArrays::pack(const ParticleSet& ps) {
     for (std::ptrdiff_t i = 0; i < sn; ++i) {
         x[i] = ps.position[i].x();
         y[i] = ps.position[i].y();
-        ux[i] = ps.velocity[i].x();
-        uy[i] = ps.velocity[i].y();
-        rho[i] = ps.rho[i];
-        p[i] = ps.p[i];
-        vol[i] = ps.mass[i] / ps.rho[i];
-        volFluid[i] = ps.kind[i] == ParticleKind::wall ? 0.0 : vol[i];
+        copyState(ps, static_cast<std::size_t>(i));
     }
 }
 
@@ -166,14 +161,17 @@ void PairArrays::repack(const ParticleSet& ps, const std::vector<std::uint32_t>&
     const auto sn = static_cast<std::ptrdiff_t>(which.size());
 #pragma omp parallel for schedule(static) if (sn > 20000)
     for (std::ptrdiff_t w = 0; w < sn; ++w) {
-        const std::uint32_t i = which[w];
-        ux[i] = ps.velocity[i].x();
-        uy[i] = ps.velocity[i].y();
-        rho[i] = ps.rho[i];
-        p[i] = ps.p[i];
-        vol[i] = ps.mass[i] / ps.rho[i];
-        volFluid[i] = ps.kind[i] == ParticleKind::wall ? 0.0 : vol[i];
+        copyState(ps, which[w]);
     }
+}
+
+void PairArrays::copyState(const ParticleSet& ps, std::size_t i) {
+    ux[i] = ps.velocity[i].x();
+    uy[i] = ps.velocity[i].y();
+    rho[i] = ps.rho[i];
+    p[i] = ps.p[i];
+    vol[i] = ps.mass[i] / ps.rho[i];
+    volFluid[i] = ps.kind[i] == ParticleKind::wall ? 0.0 : vol[i];
 }
 
 } // namespace wcsph

@@ -91,6 +91,10 @@ struct PairArrays {
     /// Copy u, rho, p and the volumes of the listed particles only (after a wall update).
     void repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which);
     std::size_t bytes() const { return 8 * x.capacity() * sizeof(double); }
+
+private:
+    /// Everything but the position of particle i.
+    void copyState(const ParticleSet& ps, std::size_t i);
 };
 
 } // namespace wcsph

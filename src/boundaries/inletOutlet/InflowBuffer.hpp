@@ -11,35 +11,29 @@
 /// is part of the restart state; new particles are appended in the order of the particles
 /// they replace (deterministic).
 
-#include "boundaries/inletOutlet/BufferZone.hpp"
-#include "particles/ParticleSet.hpp"
-
-#include <vector>
+#include "boundaries/inletOutlet/BufferRegion.hpp"
 
 namespace wcsph::boundaries {
 
-class InflowBuffer {
+class InflowBuffer : public BufferRegion {
 public:
     InflowBuffer() = default;
-    explicit InflowBuffer(const OpenBoundaryParams& p) : p_(p) {}
+    explicit InflowBuffer(const OpenBoundaryParams& p)
+        : BufferRegion(p, p.inflow, ParticleKind::inlet) {}
 
-    bool active() const { return p_.inflow.active; }
     /// Velocity, density and pressure of the inlet particles.
-    void impose(ParticleSet& ps) const;
-    /// Inlet particles from x0 by dt at the imposed velocity.
-    void advect(ParticleSet& ps, const std::vector<Vector2>& x0, Scalar dt) const;
+    void impose(ParticleSet& ps) const { imposeHydrostatic(ps, p_.bedY + zone_.depth, false); }
     /// Inlet particle i past xEnd: it turns fluid and a new inlet particle refills its row.
     /// Returns whether it did.
     bool release(ParticleSet& ps, std::size_t i, BufferCounters& c);
     /// Whether a fluid particle at x has flowed back into the buffer (it must go: the
     /// buffer imposes the inflow state).
-    bool holdsBackflow(Scalar x) const { return p_.inflow.active && x < p_.inflow.xEnd; }
+    bool holdsBackflow(Scalar x) const { return zone_.active && x < zone_.xEnd; }
 
     Label nextId() const { return nextId_; }
     void setNextId(Label id) { nextId_ = id; }
 
 private:
-    OpenBoundaryParams p_;
     Label nextId_ = 0;
 };
 

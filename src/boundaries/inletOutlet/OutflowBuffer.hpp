@@ -7,33 +7,25 @@
 /// hydrostatic pressure of the local level eta (the highest outlet particle + dx/2), and
 /// are removed when they pass xEnd.
 
-#include "boundaries/inletOutlet/BufferZone.hpp"
-#include "particles/ParticleSet.hpp"
-
-#include <vector>
+#include "boundaries/inletOutlet/BufferRegion.hpp"
 
 namespace wcsph::boundaries {
 
-class OutflowBuffer {
+class OutflowBuffer : public BufferRegion {
 public:
     OutflowBuffer() = default;
-    explicit OutflowBuffer(const OpenBoundaryParams& p) : p_(p) {}
+    explicit OutflowBuffer(const OpenBoundaryParams& p)
+        : BufferRegion(p, p.outflow, ParticleKind::outlet) {}
 
-    bool active() const { return p_.outflow.active; }
     /// Level of the water in the buffer [m]: highest outlet particle + dx/2 (the initial
     /// level while there is none).
     Scalar level(const ParticleSet& ps) const;
-    /// Velocity, density and pressure of the outlet particles.
-    void impose(ParticleSet& ps) const;
-    /// Outlet particles from x0 by dt at the imposed velocity.
-    void advect(ParticleSet& ps, const std::vector<Vector2>& x0, Scalar dt) const;
+    /// Velocity, density and pressure (not below 0) of the outlet particles.
+    void impose(ParticleSet& ps) const { imposeHydrostatic(ps, level(ps), true); }
     /// Fluid particle i past xStart turns outlet; returns whether it did.
     bool capture(ParticleSet& ps, std::size_t i, BufferCounters& c) const;
     /// Whether an outlet particle at x has passed the end (it is removed).
-    bool passed(Scalar x) const { return x >= p_.outflow.xEnd; }
-
-private:
-    OpenBoundaryParams p_;
+    bool passed(Scalar x) const { return x >= zone_.xEnd; }
 };
 
 } // namespace wcsph::boundaries

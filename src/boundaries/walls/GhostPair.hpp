@@ -6,9 +6,6 @@
 #include "sph/kernels/Simd.hpp"
 #include "sph/physics/FluidPair.hpp"
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace wcsph::boundaries {
 
 template <class S> struct GhostPairParams {
@@ -42,5 +39,3 @@ template <class T> [[gnu::always_inline]] inline auto laneSums(const ShepardSums
 }
 
 } // namespace wcsph::boundaries
-
-#pragma GCC diagnostic pop

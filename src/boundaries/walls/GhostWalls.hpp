@@ -25,9 +25,6 @@
 #include <cstdint>
 #include <vector>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace wcsph::boundaries {
 
 enum class WallSlip { freeSlip, noSlip };
@@ -126,5 +123,3 @@ void updateGhostWalls(ParticleSet& ps, const CellList& cells, const Kernel& K,
 }
 
 } // namespace wcsph::boundaries
-
-#pragma GCC diagnostic pop

@@ -14,9 +14,6 @@
 #include <cstdint>
 #include <type_traits>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace wcsph::solvers {
 
 /// What the force loop reduces over particles (max and integer sums: order-independent, so
@@ -91,5 +88,3 @@ template <class Kernel> struct FluidForces {
 };
 
 } // namespace wcsph::solvers
-
-#pragma GCC diagnostic pop

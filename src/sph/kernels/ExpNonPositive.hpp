@@ -8,9 +8,6 @@
 #include <cstdint>
 #include <type_traits>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace wcsph::kernels {
 
 /// exp(x) for x <= 0 (inputs below -700 give exp(-700)), branch-free and call-free, for a
@@ -55,5 +52,3 @@ template <class T> [[gnu::always_inline]] inline T expNonPositive(T x) {
 }
 
 } // namespace wcsph::kernels
-
-#pragma GCC diagnostic pop

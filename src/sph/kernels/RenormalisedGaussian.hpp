@@ -10,10 +10,6 @@
 #include <numbers>
 #include <type_traits>
 
-// The vector types are only ever used inside inline functions: no ABI crosses a call.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace wcsph::kernels {
 
 /// Gaussian truncated at 3h and shifted so that W(3h) = 0 (C0-continuous), normalised to
@@ -71,5 +67,3 @@ private:
 };
 
 } // namespace wcsph::kernels
-
-#pragma GCC diagnostic pop

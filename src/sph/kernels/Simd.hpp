@@ -73,17 +73,22 @@ template <class I> [[gnu::always_inline]] inline I iota() {
     }
     return v;
 }
-/// Lane sum in a fixed order (results must depend on the data only).
-template <class V> [[gnu::always_inline]] inline auto sum(V v) {
+/// op folded over the lanes from the first to the last (a fixed order: results must depend
+/// on the data only); a scalar is its own fold.
+template <class V, class Op> [[gnu::always_inline]] inline auto foldLanes(V v, Op op) {
     if constexpr (std::is_arithmetic_v<V>) {
         return v;
     } else {
         auto s = v[0];
         for (int l = 1; l < lanes<V>; ++l) {
-            s += v[l];
+            s = op(s, v[l]);
         }
         return s;
     }
+}
+/// Lane sum.
+template <class V> [[gnu::always_inline]] inline auto sum(V v) {
+    return foldLanes(v, [](auto a, auto b) { return a + b; });
 }
 /// v where the mask lane is all ones, +0 where it is zero: a bitwise and, because GCC lowers
 /// a vector select on a combined mask lane by lane with branches (seen for AVX-512).
@@ -106,15 +111,7 @@ template <class V> [[gnu::always_inline]] inline V maxOf(V a, V b) {
 }
 /// The largest lane.
 template <class V> [[gnu::always_inline]] inline auto maxLane(V v) {
-    if constexpr (std::is_arithmetic_v<V>) {
-        return v;
-    } else {
-        auto m = v[0];
-        for (int l = 1; l < lanes<V>; ++l) {
-            m = m > v[l] ? m : v[l];
-        }
-        return m;
-    }
+    return foldLanes(v, [](auto a, auto b) { return a > b ? a : b; });
 }
 /// The lane numbers 0, 1, ... as values of V: a floating-point compare is one instruction
 /// at every width (SSE2 has no 64-bit integer compare).

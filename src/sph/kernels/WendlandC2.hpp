@@ -9,10 +9,6 @@
 #include <numbers>
 #include <type_traits>
 
-// The vector types are only ever used inside inline functions: no ABI crosses a call.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace wcsph::kernels {
 
 /// Wendland C2 in 2D, support 2h: W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1).
@@ -77,5 +73,3 @@ private:
 };
 
 } // namespace wcsph::kernels
-
-#pragma GCC diagnostic pop

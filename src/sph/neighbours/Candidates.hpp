@@ -22,9 +22,6 @@
 #include <cstdint>
 #include <type_traits>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace wcsph::sph {
 
 /// Positions as two flat arrays (PairArrays x, y; padded for the vector loads).
@@ -97,5 +94,3 @@ forEachCandidate(const CellList& cells, const Vector2& point,
 }
 
 } // namespace wcsph::sph
-
-#pragma GCC diagnostic pop

@@ -24,9 +24,6 @@
 
 #include <cstdint>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace wcsph::sph {
 
 enum class DensityDiffusion { none, molteniColagrossi, fourtakas };
@@ -106,5 +103,3 @@ template <class S>
 }
 
 } // namespace wcsph::sph
-
-#pragma GCC diagnostic pop
