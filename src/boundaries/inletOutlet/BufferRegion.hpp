@@ -17,7 +17,6 @@ public:
     void advect(ParticleSet& ps, const std::vector<Vector2>& x0, Scalar dt) const;
 
 protected:
-    BufferRegion() = default;
     BufferRegion(const OpenBoundaryParams& p, const BufferZone& zone, ParticleKind kind)
         : p_(p), zone_(zone), kind_(kind) {}
 

@@ -17,7 +17,6 @@ namespace wcsph::boundaries {
 
 class InflowBuffer : public BufferRegion {
 public:
-    InflowBuffer() = default;
     explicit InflowBuffer(const OpenBoundaryParams& p)
         : BufferRegion(p, p.inflow, ParticleKind::inlet) {}
 

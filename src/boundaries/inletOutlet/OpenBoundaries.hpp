@@ -17,7 +17,7 @@ namespace wcsph::boundaries {
 
 class OpenBoundaries {
 public:
-    OpenBoundaries() = default;
+    OpenBoundaries() : OpenBoundaries(OpenBoundaryParams{}) {}
     explicit OpenBoundaries(const OpenBoundaryParams& params)
         : p_(params), inflow_(params), outflow_(params) {}
 

@@ -4,6 +4,9 @@
 
 namespace wcsph::boundaries {
 
+OutflowBuffer::OutflowBuffer(const OpenBoundaryParams& p)
+    : BufferRegion(p, p.outflow, ParticleKind::outlet) {}
+
 Scalar OutflowBuffer::level(const ParticleSet& ps) const {
     Scalar eta = p_.bedY + zone_.depth;
     if (zone_.active) {

@@ -13,19 +13,18 @@ namespace wcsph::boundaries {
 
 class OutflowBuffer : public BufferRegion {
 public:
-    OutflowBuffer() = default;
-    explicit OutflowBuffer(const OpenBoundaryParams& p)
-        : BufferRegion(p, p.outflow, ParticleKind::outlet) {}
+    explicit OutflowBuffer(const OpenBoundaryParams& p);
 
-    /// Level of the water in the buffer [m]: highest outlet particle + dx/2 (the initial
-    /// level while there is none).
-    Scalar level(const ParticleSet& ps) const;
-    /// Velocity, density and pressure (not below 0) of the outlet particles.
-    void impose(ParticleSet& ps) const { imposeHydrostatic(ps, level(ps), true); }
     /// Fluid particle i past xStart turns outlet; returns whether it did.
     bool capture(ParticleSet& ps, std::size_t i, BufferCounters& c) const;
     /// Whether an outlet particle at x has passed the end (it is removed).
     bool passed(Scalar x) const { return x >= zone_.xEnd; }
+
+    /// Velocity, density and pressure (not below 0, under the level) of the outlet particles.
+    void impose(ParticleSet& ps) const { imposeHydrostatic(ps, level(ps), true); }
+    /// Level of the water in the buffer [m]: highest outlet particle + dx/2 (the initial
+    /// level while there is none).
+    Scalar level(const ParticleSet& ps) const;
 };
 
 } // namespace wcsph::boundaries

@@ -4,7 +4,7 @@
 
 #include "sph/kernels/ExpNonPositive.hpp"
 #include "sph/kernels/Simd.hpp"
-#include "sph/kernels/SupportCut.hpp"
+#include "sph/kernels/KernelBase.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -16,7 +16,7 @@ namespace wcsph::kernels {
 /// integrate to exactly 1 on its support (physics.md 3.1):
 ///   W = [exp(-q^2) - e^-9] / (pi h^2 (1 - 10 e^-9)),  q = r/h <= 3.
 /// The gradient is that of the shifted function: dW/dr = -2 r/h^2 exp(-q^2) / norm.
-class RenormalisedGaussian : public SupportCut<RenormalisedGaussian> {
+class RenormalisedGaussian : public KernelBase<RenormalisedGaussian> {
 public:
     static constexpr const char* name = "renormalisedGaussian";
     static constexpr double qMax = 3.0;
@@ -25,17 +25,13 @@ public:
     /// support circle (4 dx at h = 4/3 dx) are always inside, whatever the round-off: F does
     /// not vanish at 3h (the kernel is C0), so including them or not must not depend on x vs y.
     explicit RenormalisedGaussian(double h)
-        : h_(h), invH2_(1.0 / (h * h)), support_(qMax * h),
-          support2_(qMax * qMax * h * h * (1.0 + 1e-10)) {
+        : KernelBase(h, qMax * h, qMax * qMax * h * h * (1.0 + 1e-10)), invH2_(1.0 / (h * h)) {
         const double e9 = std::exp(-9.0);
         norm_ = 1.0 / (std::numbers::pi * h * h * (1.0 - 10.0 * e9));
         shift_ = e9;
         fNorm_ = -2.0 * invH2_ * norm_;
     }
 
-    double h() const { return h_; }
-    double support() const { return support_; }
-    double support2() const { return support2_; }
     /// W(0), the self contribution of a particle to Shepard sums.
     double W0() const { return norm_ * (1.0 - shift_); }
 
@@ -62,8 +58,7 @@ public:
     }
 
 private:
-    double h_, invH2_, support_, support2_;
-    double norm_, shift_, fNorm_;
+    double invH2_, norm_, shift_, fNorm_;
 };
 
 } // namespace wcsph::kernels

@@ -3,7 +3,7 @@
 /// \brief The Wendland C2 kernel in 2D (support 2h).
 
 #include "sph/kernels/Simd.hpp"
-#include "sph/kernels/SupportCut.hpp"
+#include "sph/kernels/KernelBase.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -12,18 +12,15 @@
 namespace wcsph::kernels {
 
 /// Wendland C2 in 2D, support 2h: W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1).
-class WendlandC2 : public SupportCut<WendlandC2> {
+class WendlandC2 : public KernelBase<WendlandC2> {
 public:
+    explicit WendlandC2(double h)
+        : KernelBase(h, 2.0 * h, 4.0 * h * h), invH_(1.0 / h),
+          alpha_(7.0 / (4.0 * std::numbers::pi * h * h)) {}
+
     static constexpr const char* name = "wendlandC2";
     static constexpr double qMax = 2.0;
 
-    explicit WendlandC2(double h)
-        : h_(h), invH_(1.0 / h), support_(2.0 * h), support2_(4.0 * h * h),
-          alpha_(7.0 / (4.0 * std::numbers::pi * h * h)) {}
-
-    double h() const { return h_; }
-    double support() const { return support_; }
-    double support2() const { return support2_; }
     double W0() const { return alpha_; }
 
     double wInside(double r2) const {
@@ -69,7 +66,7 @@ private:
         }
     }
 
-    double h_, invH_, support_, support2_, alpha_;
+    double invH_, alpha_;
 };
 
 } // namespace wcsph::kernels
