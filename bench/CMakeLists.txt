@@ -15,7 +15,7 @@ function(wcsph_add_benchmark name)
 endfunction()
 
 wcsph_add_benchmark(KernelBench KernelBench.cpp LIBS wcsph_sph)
-wcsph_add_benchmark(NeighbourBench NeighbourBench.cpp LIBS wcsph_particles)
+wcsph_add_benchmark(NeighbourBench NeighbourBench.cpp LIBS wcsph_sph)
 wcsph_add_benchmark(StepBench StepBench.cpp LIBS wcsph_solvers wcsph_boundaries)
 wcsph_add_benchmark(PrecisionBench PrecisionBench.cpp LIBS wcsph_solvers wcsph_boundaries)
 # Not a *Bench: a driver for peak memory (/usr/bin/time -v), determinism and precision checks.

@@ -1,7 +1,7 @@
 /// \file NeighbourBench.cpp
 /// \brief Neighbour search on a still-water lattice: CellList::build, ParticleSet::permute
-/// (alone and together), and a neighbour count loop through forEachRowRange with OpenMP at
-/// 1 and 2 threads.
+/// (alone and together), and a neighbour count through the solvers' candidate loop
+/// (sph/neighbours/Candidates.hpp) with OpenMP at 1 and 2 threads.
 ///
 /// Case: a block of still water, aspect ratio 10 : 1 like a channel, dx = 0.01 m,
 /// h = 4/3 dx, support = cell size = 3h = 4 dx (the renormalised Gaussian of the solver);
@@ -14,6 +14,7 @@
 
 #include "particles/CellList.hpp"
 #include "particles/ParticleSet.hpp"
+#include "sph/neighbours/Candidates.hpp"
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -126,6 +127,7 @@ void BM_NeighbourCount(benchmark::State& state) {
     const CellList& cells = w.cells;
     const auto n = static_cast<std::int64_t>(x.size());
     const double support2 = support * support;
+    const wcsph::sph::PointPositions positions{x.data()};
     std::int64_t interactions = 0;
     std::int64_t candidates = 0;
     for (auto _ : state) {
@@ -134,14 +136,13 @@ void BM_NeighbourCount(benchmark::State& state) {
 #pragma omp parallel for schedule(static) reduction(+ : found, seen)
         for (std::int64_t i = 0; i < n; ++i) {
             const Vector2 xi = x[i];
-            std::int64_t count = 0;
-            cells.forEachRowRange(xi, [&](std::uint32_t begin, std::uint32_t end) {
-                for (std::uint32_t j = begin; j < end; ++j) {
-                    count += (xi - x[j]).squaredNorm() < support2;
-                }
-                seen += end - begin;
-            });
-            found += count - 1; // not itself
+            // The solvers' candidate loop (scalar form), with an empty pair.
+            found += static_cast<std::int64_t>(wcsph::sph::forEachCandidate<double, true>(
+                cells, xi, xi.x(), xi.y(), positions, support2,
+                [](std::uint32_t, double, double, double, wcsph::kernels::simd::AllLanes) {}));
+            std::uint32_t rb[3], re[3];
+            cells.rowRanges(xi, rb, re);
+            seen += (re[0] - rb[0]) + (re[1] - rb[1]) + (re[2] - rb[2]);
         }
         benchmark::DoNotOptimize(found);
         interactions = found;
