@@ -69,7 +69,8 @@ template <class Kernel> struct GhostWallUpdate {
             sph::forEachCandidate<T, false>(
                 cells, node, node.x(), node.y(), pos, s2,
                 [&](std::uint32_t j, T, T, T r2, auto in) __attribute__((always_inline)) {
-                    const T wV = simd::keep(Kl.WIn(r2) * simd::load<T>(a.volFluid.data() + j), in);
+                    const T wV =
+                        simd::keep(Kl.WIn(r2) * simd::load<T>(a.volFluid.data() + j), in);
                     ghostPair(wV, pos.xs<T>(j), pos.ys<T>(j), neighbourState<T>(j), xk.x(),
                               xk.y(), c, s);
                 });
@@ -77,7 +78,8 @@ template <class Kernel> struct GhostWallUpdate {
         }
     }
 
-    template <class T> [[gnu::always_inline]] sph::PairState<T> neighbourState(std::uint32_t j) const {
+    template <class T>
+    [[gnu::always_inline]] sph::PairState<T> neighbourState(std::uint32_t j) const {
         namespace simd = kernels::simd;
         return {simd::load<T>(a.ux.data() + j), simd::load<T>(a.uy.data() + j),
                 simd::load<T>(a.rho.data() + j), simd::load<T>(a.p.data() + j)};

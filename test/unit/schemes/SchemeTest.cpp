@@ -267,7 +267,8 @@ TEST(Physics, PairForcesAreAntisymmetric) {
     c.gy = 0;
     auto force = [&](const Vector2& xa, const Vector2& xb, const sph::PairState<double>& sa,
                      const sph::PairState<double>& sb, double ma, double mb) {
-        const sph::FluidRates<double> r = sph::fluidRates(sa, onePair(K, xa, xb, sa, sb, mb / sb.rho, c), c);
+        const sph::FluidSums<double> s = onePair(K, xa, xb, sa, sb, mb / sb.rho, c);
+        const sph::FluidRates<double> r = sph::fluidRates(sa, s, c);
         return Vector2(ma * Vector2(r.ax, r.ay));
     };
     const Vector2 fij = force(xi, xj, si, sj, mi, mj);
