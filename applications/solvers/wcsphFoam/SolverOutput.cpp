@@ -107,7 +107,7 @@ double SolverOutput::wallSeconds() const {
 }
 
 void SolverOutput::printSetup() const {
-    const sph::SchemeParams& sp = settings_.scheme;
+    const solvers::SchemeParams& sp = settings_.scheme;
     std::cout << "    ";
     printCounts(ps_);
     std::cout << "\n    kernel " << (sp.kernel == kernels::KernelType::wendlandC2
@@ -142,7 +142,7 @@ void SolverOutput::printSignal(int sig) const {
               << ", writing the current time and stopping" << std::endl;
 }
 
-void SolverOutput::stepDone(Scalar dt, const sph::WcsphScheme& scheme) {
+void SolverOutput::stepDone(Scalar dt, const solvers::WcsphScheme& scheme) {
     ++steps_;
     dtMin_ = std::min(dtMin_, dt);
     dtMax_ = std::max(dtMax_, dt);
@@ -183,7 +183,7 @@ DivergenceError SolverOutput::diverged(const DivergenceError& e) const {
                            "\n    the last good time folder is kept");
 }
 
-void SolverOutput::printSummary(const sph::WcsphScheme& scheme) const {
+void SolverOutput::printSummary(const solvers::WcsphScheme& scheme) const {
     const double wall = wallSeconds();
     const auto& tm = scheme.timers();
     const double other = std::max(0.0, wall - tm.neighbours - tm.forces - tm.boundaries -

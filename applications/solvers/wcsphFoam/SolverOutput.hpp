@@ -28,11 +28,11 @@ public:
     /// A SIGINT/SIGTERM was caught: the current time is written and the run stops.
     void printSignal(int sig) const;
     /// After each step: the deltaT range and, every 10 s of wall time, a progress line.
-    void stepDone(Scalar dt, const sph::WcsphScheme& scheme);
+    void stepDone(Scalar dt, const solvers::WcsphScheme& scheme);
     /// Write the current time folder (and VTK), purge old ones and print the time block.
     void writeTime(Scalar dt);
     /// Steps, deltaT range, speed, time shares, memory, buffer counters, "End".
-    void printSummary(const sph::WcsphScheme& scheme) const;
+    void printSummary(const solvers::WcsphScheme& scheme) const;
 
     /// f() with a divergence turned into the solver's message: the failing state is written
     /// to failed.<time>/ and the DivergenceError rethrown naming that folder.

@@ -44,7 +44,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
                        "densityBand", "skin", "writeVTK", "wallCheckInterval",
                        "fieldPrecision"});
 
-    sph::SchemeParams& p = s.scheme;
+    solvers::SchemeParams& p = s.scheme;
     p.kernel = getEnumOrDefault<kernels::KernelType>(
         schemes, "kernel",
         {{kernels::RenormalisedGaussian::name, kernels::KernelType::renormalisedGaussian},

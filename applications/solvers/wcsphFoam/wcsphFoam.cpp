@@ -36,7 +36,7 @@ int solve(const Args& args) {
     solver::SolverOutput output(runTime, ps, open, settings);
     output.printSetup();
 
-    sph::WcsphScheme scheme(settings.scheme, ps, &open);
+    solvers::WcsphScheme scheme(settings.scheme, ps, &open);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     output.startLoop();
