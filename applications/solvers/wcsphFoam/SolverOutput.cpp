@@ -9,6 +9,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
@@ -19,6 +20,12 @@ namespace wcsph::solver {
 namespace fs = std::filesystem;
 
 namespace {
+
+std::string showNumber(double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+}
 
 double peakMemoryMiB() {
     rusage ru{};
@@ -119,6 +126,9 @@ void SolverOutput::printSetup() const {
               << diffusionName(sp.diffusion) << " (delta = " << sp.delta << "), walls "
               << (sp.slip == boundaries::WallSlip::freeSlip ? "free slip" : "no slip")
               << (sp.singleFields ? ", fields U rho p in single precision" : "")
+              << (sp.shifting.active ? ", particle shifting sun2017 (C = " +
+                                           showNumber(sp.shifting.coefficient) + ")"
+                                     : "")
               << ", threads " << omp_get_max_threads() << "\n";
     if (open_.params().inflow.active) {
         std::cout << "    inflow buffer: U1 = " << open_.params().inflow.velocity
@@ -187,7 +197,7 @@ void SolverOutput::printSummary(const solvers::WcsphScheme& scheme) const {
     const double wall = wallSeconds();
     const auto& tm = scheme.timers();
     const double other = std::max(0.0, wall - tm.neighbours - tm.forces - tm.boundaries -
-                                           tm.integration - ioSeconds_);
+                                           tm.integration - tm.shifting - ioSeconds_);
     auto share = [&](double t) {
         std::ostringstream o;
         o << std::fixed << std::setprecision(1) << (wall > 0 ? 100 * t / wall : 0) << " %";
@@ -201,12 +211,22 @@ void SolverOutput::printSummary(const solvers::WcsphScheme& scheme) const {
               << " neighbour interactions/s (" << omp_get_max_threads() << " threads)\n"
               << "    time shares: neighbour search " << share(tm.neighbours) << ", forces "
               << share(tm.forces) << ", boundaries " << share(tm.boundaries)
-              << ", integration " << share(tm.integration) << ", I/O " << share(ioSeconds_)
+              << ", integration " << share(tm.integration)
+              << (settings_.scheme.shifting.active ? ", shifting " + share(tm.shifting) : "")
+              << ", I/O " << share(ioSeconds_)
               << ", other " << share(other) << "\n"
               << "    peak memory " << std::setprecision(4) << peakMemoryMiB() << " MiB ("
               << std::setprecision(4)
               << peakMemoryMiB() * 1048576.0 / std::max<std::size_t>(ps_.size(), 1)
               << " bytes/particle)\n";
+    // The smallest fluid-to-wall distance the wall checks saw (issue 11): the first row of
+    // a hydrostatic start is at 0.5 dx; a run whose near-wall layer collapses shows it here.
+    if (std::isfinite(scheme.minWallDistance())) {
+        std::cout << "    closest fluid particle to a wall: " << std::setprecision(3)
+                  << scheme.minWallDistance() << " dx (wall checks every "
+                  << settings_.scheme.wallCheckInterval << " steps and at each write)\n"
+                  << std::setprecision(6);
+    }
     if (open_.active()) {
         const auto& c = open_.counters();
         std::cout << "    buffers: entered " << c.entered << ", to outlet " << c.toOutlet

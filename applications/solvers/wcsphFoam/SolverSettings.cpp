@@ -9,6 +9,20 @@ namespace wcsph::solver {
 
 namespace {
 
+/// sphSchemes shifting { type none | sun2017; coefficient 0.2; antiClumping 0.2;
+/// nearSurface 0.9; freeSurface 0.6; maxShift 0.1; } (sph/physics/ShiftingPair.hpp).
+sph::ShiftingParams readShifting(const io::Dictionary& d) {
+    d.checkKeys({"type", "coefficient", "antiClumping", "nearSurface", "freeSurface", "maxShift"});
+    sph::ShiftingParams s;
+    s.active = io::getEnumOrDefault<bool>(d, "type", {{"none", false}, {"sun2017", true}}, false);
+    s.coefficient = io::getInRangeOrDefault(d, "coefficient", 0.0, 2.0, s.coefficient);
+    s.antiClumping = io::getInRangeOrDefault(d, "antiClumping", 0.0, 1.0, s.antiClumping);
+    s.freeSurface = io::getInRangeOrDefault(d, "freeSurface", 0.0, 1.0, s.freeSurface);
+    s.nearSurface = io::getInRangeOrDefault(d, "nearSurface", s.freeSurface, 1.0, s.nearSurface);
+    s.maxShift = io::getInRangeOrDefault(d, "maxShift", 0.0, 0.5, s.maxShift);
+    return s;
+}
+
 using io::getEnumOrDefault;
 using io::getInRangeOrDefault;
 using io::getPositive;
@@ -42,7 +56,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     const auto schemes = io::Dictionary::read(caseFile(caseDir, "system/sphSchemes"));
     schemes.checkKeys({"kernel", "hByDx", "cfl", "viscosity", "densityDiffusion", "walls",
                        "densityBand", "skin", "writeVTK", "wallCheckInterval",
-                       "fieldPrecision"});
+                       "fieldPrecision", "shifting"});
 
     solvers::SchemeParams& p = s.scheme;
     p.kernel = getEnumOrDefault<kernels::KernelType>(
@@ -76,6 +90,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
         walls, "slip",
         {{"free", boundaries::WallSlip::freeSlip}, {"no", boundaries::WallSlip::noSlip}},
         boundaries::WallSlip::freeSlip);
+    p.shifting = readShifting(schemes.subDictOrEmpty("shifting"));
 
     // CFL: controlDict maxCo or sphSchemes cfl (both given and different is an error).
     double cfl = 0.2;

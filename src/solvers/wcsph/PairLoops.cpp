@@ -1,6 +1,7 @@
 #include "solvers/wcsph/PairLoops.hpp"
 
 #include "boundaries/walls/GhostWalls.hpp"
+#include "solvers/wcsph/ParticleShifting.hpp"
 #include "sph/neighbours/NeighbourLoop.hpp"
 
 namespace wcsph::solvers {
@@ -27,7 +28,8 @@ sph::FluidPairParams<double> fluidPairParams(const SchemeParams& p, Scalar suppo
 template <class Kernel> class KernelPairLoops final : public PairLoops {
 public:
     explicit KernelPairLoops(const SchemeParams& p)
-        : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip} {}
+        : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip},
+          shifting_(p.shifting), h_(p.h), c0_(p.eos.c0), dx_(p.dx) {}
 
     ForceMax forces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                     sph::ParticleRates& rates) const override {
@@ -42,6 +44,22 @@ public:
         wall_(body, static_cast<std::ptrdiff_t>(walls.size()));
     }
 
+    void shifts(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                Scalar maxSpeed, std::vector<Vector2>& shift) const override {
+        shift.resize(a.size());
+        const Scalar Ma = maxSpeed / c0_;
+        const ParticleShifting<Kernel> body{a,
+                                            cells,
+                                            kind,
+                                            K_,
+                                            shifting_,
+                                            shifting_.coefficient * Ma * 4 * h_ * h_,
+                                            1.0 / K_.W(dx_ * dx_),
+                                            shifting_.maxShift * dx_,
+                                            shift.data()};
+        shift_(body, static_cast<std::ptrdiff_t>(a.size()));
+    }
+
     Scalar support() const override { return K_.support(); }
     Scalar support2() const override { return K_.support2(); }
 
@@ -51,6 +69,9 @@ private:
     boundaries::WallParams wp_;
     sph::NeighbourLoop<FluidForces<Kernel>> force_;
     sph::NeighbourLoop<boundaries::GhostWallUpdate<Kernel>> wall_;
+    sph::ShiftingParams shifting_;
+    Scalar h_, c0_, dx_;
+    sph::NeighbourLoop<ParticleShifting<Kernel>> shift_;
 };
 
 } // namespace

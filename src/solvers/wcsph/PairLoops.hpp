@@ -26,6 +26,10 @@ public:
     /// p, rho and u of the wall particles 'walls' of 'ps' from the packed state 'a'.
     virtual void walls(ParticleSet& ps, const PairArrays& a, const CellList& cells,
                        const std::vector<std::uint32_t>& walls) const = 0;
+    /// The shift of every fluid particle (zero for the others) from the packed state 'a'
+    /// after the corrector; maxSpeed sets Ma in D = C Ma (2h)^2.
+    virtual void shifts(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                        Scalar maxSpeed, std::vector<Vector2>& shift) const = 0;
     /// The kernel's support radius [m] and its square (with the kernel's widening).
     virtual Scalar support() const = 0;
     virtual Scalar support2() const = 0;

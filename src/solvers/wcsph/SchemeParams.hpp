@@ -8,6 +8,7 @@
 #include "sph/kernels/KernelType.hpp"
 #include "sph/physics/EquationOfState.hpp"
 #include "sph/physics/FluidPair.hpp"
+#include "sph/physics/ShiftingPair.hpp"
 
 namespace wcsph::solvers {
 
@@ -31,6 +32,8 @@ struct SchemeParams {
     /// sphSchemes 'fieldPrecision single': velocity, rho and p stored as float
     /// (sph/integration/FieldPrecision.hpp); false: bitwise the plain scheme.
     bool singleFields = false;
+    /// sphSchemes shifting: particle shifting after the corrector (off by default).
+    sph::ShiftingParams shifting;
 };
 
 /// Wall-clock seconds spent in each part of the step.
@@ -39,6 +42,7 @@ struct SchemeTimers {
     double forces = 0;
     double boundaries = 0;
     double integration = 0;
+    double shifting = 0;
 };
 
 } // namespace wcsph::solvers

@@ -1,5 +1,7 @@
 #include "solvers/wcsph/StateCheck.hpp"
 
+#include <limits>
+
 #include "core/Error.hpp"
 #include "sph/neighbours/Candidates.hpp"
 
@@ -64,11 +66,12 @@ void StateCheck::checkState(const ParticleSet& ps, Scalar time) const {
     throw DivergenceError(s.str());
 }
 
-void StateCheck::checkWalls(const ParticleSet& ps, const CellList& cells, Scalar time) const {
+Scalar StateCheck::checkWalls(const ParticleSet& ps, const CellList& cells, Scalar time) const {
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
     const sph::PointPositions pos{ps.position.data()};
     std::ptrdiff_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad) if (n > 2048)
+    Scalar closest = std::numeric_limits<Scalar>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : bad, closest) if (n > 2048)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (ps.kind[i] != ParticleKind::fluid) {
             continue;
@@ -95,7 +98,9 @@ void StateCheck::checkWalls(const ParticleSet& ps, const CellList& cells, Scalar
             const Vector2 node = ps.mirror[kBest];
             const Vector2 surf = 0.5 * (xk + node);
             const Vector2 nrm = (node - xk).normalized();
-            if ((xi - surf).dot(nrm) < -0.5 * p_.dx) {
+            const Scalar distance = (xi - surf).dot(nrm);
+            closest = std::min(closest, distance / p_.dx);
+            if (distance < -0.5 * p_.dx) {
                 bad = std::min(bad, i);
             }
         }
@@ -107,6 +112,7 @@ void StateCheck::checkWalls(const ParticleSet& ps, const CellList& cells, Scalar
           << describe(ps, static_cast<std::size_t>(bad));
         throw DivergenceError(s.str());
     }
+    return closest;
 }
 
 } // namespace wcsph::solvers

@@ -27,7 +27,10 @@ public:
     /// normal towards the node). Touching the wall is not crossing it: in a violent impact a
     /// fluid particle can graze the surface (seen: 0.02 dx below it) and be pushed back.
     /// 'cells' must describe the current order of 'ps'.
-    void checkWalls(const ParticleSet& ps, const CellList& cells, Scalar time) const;
+    /// Returns the smallest distance of a fluid particle to the wall surface of its
+    /// nearest ghost, in dx (the first row of a hydrostatic start is at 0.5 dx; negative:
+    /// behind the surface), or +infinity when no fluid particle is near a wall.
+    Scalar checkWalls(const ParticleSet& ps, const CellList& cells, Scalar time) const;
 
 private:
     StateCheckParams p_;

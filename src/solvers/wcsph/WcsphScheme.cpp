@@ -46,6 +46,7 @@ void WcsphScheme::step(Scalar dt) {
     imposeBoundaries();  // buffers and walls at t^{n+1/2}
     computeForces();     // rates at t^{n+1/2}
     corrector(dt);       // fluid and buffers from t^n to t^{n+1}
+    shiftParticles();    // particle shifting, when sphSchemes asks for it
     transferBuffers();   // inlet -> fluid -> outlet: create, convert, remove
     ++steps_;
 }
@@ -56,7 +57,11 @@ void WcsphScheme::step(Scalar dt) {
 /// order, so this changes no result.
 void WcsphScheme::checkWalls(Scalar time) {
     sortByCell();
-    check_.checkWalls(ps_, cells_, time);
+    checkWallsNow(time);
+}
+
+void WcsphScheme::checkWallsNow(Scalar time) {
+    minWallDistance_ = std::min(minWallDistance_, check_.checkWalls(ps_, cells_, time));
 }
 
 /// Bin the particles, put them in cell order, list the walls.
@@ -80,7 +85,7 @@ void WcsphScheme::checkState(Scalar time) {
     const ScopedTimer timer(timers_.boundaries);
     check_.checkState(ps_, time);
     if (params_.wallCheckInterval > 0 && steps_ % params_.wallCheckInterval == 0) {
-        check_.checkWalls(ps_, cells_, time);
+        checkWallsNow(time);
     }
 }
 
@@ -132,6 +137,22 @@ void WcsphScheme::corrector(Scalar dt) {
         open_->advect(ps_, integrator_.positionAtStart(), dt);
     }
     particleSteps_ += nFluid_;
+}
+
+/// Particle shifting after the corrector (sph/physics/ShiftingPair.hpp): the positions at
+/// t^{n+1} are packed once more, and every fluid particle moves by its shift. The bins of
+/// t^n still hold every neighbour within the support: a step moves no particle farther than
+/// the cell skin (TimeStepCriteria). Ma is taken from the largest speed at t^n.
+void WcsphScheme::shiftParticles() {
+    if (!params_.shifting.active) {
+        return;
+    }
+    const ScopedTimer timer(timers_.shifting);
+    pairs_.pack(ps_);
+    loops_->shifts(pairs_, cells_, ps_.kind.data(), info_.maxSpeed, shift_);
+    for (std::size_t i = 0; i < ps_.size(); ++i) {
+        ps_.position[i] += shift_[i];
+    }
 }
 
 /// The transfers copy the imposed (stored) state of buffer particles; the fluid is stored

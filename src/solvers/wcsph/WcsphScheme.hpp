@@ -25,6 +25,7 @@
 #include "sph/integration/TimeStepCriteria.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -57,6 +58,10 @@ public:
     const StepInfo& info() const { return info_; }
     /// Neighbour interactions (one particle seeing one neighbour in one evaluation).
     std::uint64_t interactions() const { return interactions_; }
+    /// The smallest distance of a fluid particle to a wall surface seen by the wall checks
+    /// (every wallCheckInterval steps and before every write), in dx; +infinity before the
+    /// first check or without walls.
+    Scalar minWallDistance() const { return minWallDistance_; }
     /// Fluid particle-steps done.
     std::uint64_t particleSteps() const { return particleSteps_; }
     /// Bytes of the scheme's own scratch arrays.
@@ -69,6 +74,8 @@ private:
     sph::ForceExtremes computeForces();
     void predictor(Scalar dt);
     void corrector(Scalar dt);
+    void shiftParticles();
+    void checkWallsNow(Scalar time);
     void transferBuffers();
 
     SchemeParams params_;
@@ -89,6 +96,8 @@ private:
     std::uint64_t particleSteps_ = 0;
     std::uint64_t steps_ = 0;
     std::size_t nFluid_ = 0;
+    std::vector<Vector2> shift_; ///< particle shifting of the last step [m]
+    Scalar minWallDistance_ = std::numeric_limits<Scalar>::infinity();
     bool evaluated_ = false; ///< stableDeltaT ran, step may follow
 };
 

@@ -120,6 +120,35 @@ TEST(WcsphScheme, CoarseHydrostaticTankStaysAtRest) {
     EXPECT_NEAR(pBottom / (1000 * 9.81 * t.depth), 1.0, 0.05);
 }
 
+// The same tank with particle shifting on (sph/physics/ShiftingPair.hpp): a lattice at
+// rest has nothing to shift, so it stays at rest as well, and no particle crosses a wall.
+TEST(WcsphScheme, CoarseHydrostaticTankWithShiftingStaysAtRest) {
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+    p.shifting.active = true;
+    solvers::WcsphScheme scheme(p, ps);
+    double time = 0;
+    while (time < 0.5) {
+        const double dt = scheme.stableDeltaT(time);
+        scheme.step(dt);
+        time += dt;
+    }
+    scheme.checkWalls(time);
+    double sum2 = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) {
+            sum2 += ps.velocity[i].squaredNorm();
+            ++n;
+        }
+    }
+    EXPECT_LT(std::sqrt(sum2 / n), 0.02 * std::sqrt(9.81 * t.depth));
+    // The first row starts 0.5 dx above the bed and stays there.
+    EXPECT_GT(scheme.minWallDistance(), 0.4);
+    EXPECT_LT(scheme.minWallDistance(), 0.6);
+}
+
 namespace {
 
 bool isFloat(double v) { return static_cast<double>(static_cast<float>(v)) == v; }

@@ -1,0 +1,88 @@
+#pragma once
+/// \file ShiftingPair.hpp
+/// \brief Particle shifting (Lind et al. 2012; the delta+-SPH form of Sun et al. 2017): after
+/// the corrector every fluid particle moves down the gradient of the particle concentration,
+///   dr_i = -D SUM_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j,   D = C Ma (2h)^2,
+/// with Ma = max|u| / c0, C (the 'coefficient', the CFL-like number of Sun et al.) = 0.2,
+/// R = 0.2 and n = 4 (the anti-clumping term: it grows steeply when two particles close in
+/// below dx). The sum runs over every neighbour, fluid, buffer and wall ghost alike, so a
+/// fluid particle that closes in on the ghost lattice of a bed is pushed back into the flow:
+/// the fixed ghosts copy the pressure of the fluid that approaches them and give no such
+/// push by themselves (doc/validation.md, strong jets).
+///
+/// Near the free surface the kernel is truncated and the concentration gradient points out
+/// of the water: there only the component tangent to the surface is kept (Lind et al.), and
+/// a particle whose kernel sum is below 'freeSurface' (a splash, a thin film) is not moved.
+/// The kernel sum Gamma_i = W(0) V_i + SUM_j W_ij V_j is ~1 inside the water (walls count),
+/// ~0.5 on a flat free surface.
+
+#include "core/Types.hpp"
+#include "sph/kernels/Simd.hpp"
+
+namespace wcsph::sph {
+
+struct ShiftingParams {
+    bool active = false;      ///< sphSchemes shifting { type sun2017; }; false: none
+    Scalar coefficient = 0.2; ///< C in D = C Ma (2h)^2
+    Scalar antiClumping = 0.2; ///< R
+    Scalar nearSurface = 0.9; ///< kernel sum below this: only the tangential part
+    Scalar freeSurface = 0.6; ///< kernel sum below this: no shift
+    Scalar maxShift = 0.1;    ///< largest shift of one step, in dx
+};
+
+/// The sums of one particle over its neighbours, per lane (T = double or a simd vector).
+template <class T = Scalar> struct ShiftingSums {
+    T gx{}, gy{}; ///< SUM [1 + R (W/W(dx))^4] grad W V_j [1/m]
+    T cx{}, cy{}; ///< SUM grad W V_j: the concentration gradient [1/m]
+    T gamma{};    ///< SUM W V_j (without the particle itself)
+};
+
+/// Adds neighbour j: WV = W(r_ij) V_j and FV = F(r_ij) V_j (grad_i W_ij V_j = rIJ FV), both
+/// already zero on lanes outside the support; invWdxV = 1 / (W(dx) V_j).
+template <class S, class T>
+[[gnu::always_inline]] inline void shiftingPair(T rx, T ry, T WV, T FV, T invWdxV, S R,
+                                                ShiftingSums<T>& s) {
+    const T q = WV * invWdxV; // W_ij / W(dx)
+    const T q2 = q * q;
+    const T f = S(1) + R * q2 * q2;
+    const T gx = rx * FV;
+    const T gy = ry * FV;
+    s.gx += f * gx;
+    s.gy += f * gy;
+    s.cx += gx;
+    s.cy += gy;
+    s.gamma += WV;
+}
+
+/// The lanes of 'sums' added up, in a fixed order.
+template <class T> [[gnu::always_inline]] inline ShiftingSums<Scalar> laneSums(const ShiftingSums<T>& s) {
+    namespace simd = kernels::simd;
+    return {simd::sum(s.gx), simd::sum(s.gy), simd::sum(s.cx), simd::sum(s.cy),
+            simd::sum(s.gamma)};
+}
+
+/// The shift of one particle from its sums: D the diffusion coefficient C Ma (2h)^2 [m2],
+/// selfW = W(0) V_i, maxShift in metres.
+inline Vector2 shiftFrom(const ShiftingSums<Scalar>& s, Scalar D, Scalar selfW, Scalar maxShift,
+                         const ShiftingParams& p) {
+    const Scalar gamma = s.gamma + selfW;
+    if (gamma < p.freeSurface) {
+        return Vector2::Zero();
+    }
+    Vector2 d(-D * s.gx, -D * s.gy);
+    if (gamma < p.nearSurface) {
+        const Vector2 c(s.cx, s.cy);
+        const Scalar len = c.norm();
+        if (len > 0) {
+            const Vector2 n = -c / len; // out of the water
+            d -= d.dot(n) * n;
+        }
+    }
+    const Scalar dl = d.norm();
+    if (dl > maxShift) {
+        d *= maxShift / dl;
+    }
+    return d;
+}
+
+} // namespace wcsph::sph
