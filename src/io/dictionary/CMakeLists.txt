@@ -1,1 +1,1 @@
-wcsph_library(wcsph_dictionary DEPS wcsph_core Boost::boost)
+wcsph_library(wcsph_dictionary DEPS wcsph_core wcsph_format Boost::boost)

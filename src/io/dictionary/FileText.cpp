@@ -4,28 +4,27 @@
 #include "io/dictionary/DictionaryImpl.hpp"
 
 #include <algorithm>
-#include <fstream>
+#include "io/format/RegularFile.hpp"
 
 namespace wcsph::io::detail {
 
 bool readFileText(const std::string& path, std::string& text, const std::string& file,
                   int line, const std::string& key) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // Only a regular file is read, and no more of it than the limit: a named pipe would
+    // block in open(), /dev/zero would be read without end (io/format/RegularFile.hpp).
+    FileRead r = readRegularFile(path, maxFileSize);
+    if (r.status == FileStatus::missing) {
         return false;
     }
-    // Read in chunks up to the limit: a size reported by the file system (or none, for
-    // /proc files) is not trusted.
-    text.clear();
-    char buf[65536];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-        text.append(buf, static_cast<std::size_t>(in.gcount()));
-        if (text.size() > maxFileSize) {
-            throw InputError(file, line, key,
-                             "file '" + path + "' is larger than " +
-                                 std::to_string(maxFileSize >> 20) + " MiB");
-        }
+    if (r.status == FileStatus::notRegular) {
+        throw InputError(path, 0, "", r.problem);
     }
+    if (r.status == FileStatus::tooLarge) {
+        throw InputError(file, line, key,
+                         "file '" + path + "' is larger than " + sizeInWords(maxFileSize) +
+                             " (" + std::to_string(r.size) + " bytes)");
+    }
+    text = std::move(r.text);
     // A binary file given for a dictionary (a field file, an image, a copy gone wrong)
     // would otherwise be reported through its raw bytes, garbage on the terminal: name the
     // first control character instead. Tabs, form feeds and CR (DOS files) are text.

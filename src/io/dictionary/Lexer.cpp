@@ -4,6 +4,7 @@
 #include "io/dictionary/Lexer.hpp"
 
 #include "core/Error.hpp"
+#include "io/format/TextBytes.hpp"
 
 #include <cctype>
 
@@ -37,7 +38,44 @@ std::string hexCode(char c) {
 } // namespace
 
 Lexer::Lexer(const std::string& text, std::string fileName)
-    : text_(text), fileName_(std::move(fileName)) {}
+    : text_(text), fileName_(std::move(fileName)) {
+    // Editors on Windows may save UTF-8 with a byte-order mark; shown raw it is invisible
+    // and the first keyword looks unknown for no visible reason.
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+        throw InputError(fileName_, 1, "",
+                         "byte-order mark (U+FEFF) at the start of the file: save it as "
+                         "UTF-8 without BOM (or plain ASCII)");
+    }
+}
+
+void Lexer::checkWordByte(int line, const std::string& before) const {
+    // Keywords, numbers and words are ASCII. A no-break space or another non-ASCII
+    // character is named, never printed raw (it would look like a plain space).
+    const auto u = static_cast<unsigned char>(text_[pos_]);
+    if (u < 0x80) {
+        checkText(text_[pos_], line);
+        return;
+    }
+    std::size_t n = 1;
+    std::string message = io::oddCharName(text_, pos_, &n);
+    if (!before.empty()) {
+        message += " after '" + io::printable(before) + "'";
+    } else {
+        std::string after;
+        for (std::size_t i = pos_ + n; i < text_.size() && after.size() < 40; ++i) {
+            const char a = text_[i];
+            if (isSpaceChar(a) || isPunctChar(a) || a == '"' || io::isOddByte(static_cast<unsigned char>(a))) {
+                break;
+            }
+            after += a;
+        }
+        if (!after.empty()) {
+            message += " before '" + after + "'";
+        }
+    }
+    message += " (keywords, numbers and words must be ASCII)";
+    throw InputError(fileName_, line, context_, message);
+}
 
 void Lexer::fail(int line, const std::string& message) const {
     throw InputError(fileName_, line, context_, message);
@@ -130,7 +168,7 @@ Token Lexer::scanToken() {
         return t;
     }
     const char c = text_[pos_];
-    checkText(c, t.line);
+    checkWordByte(t.line, "");
 
     if (isPunctChar(c)) {
         t.type = TokenType::Punct;
@@ -186,7 +224,7 @@ Token Lexer::scanToken() {
             while (pos_ < text_.size() && !isSpaceChar(text_[pos_]) && !isPunctChar(text_[pos_]) &&
                    text_[pos_] != '"' &&
                    !(text_[pos_] == '/' && (at(pos_ + 1) == '/' || at(pos_ + 1) == '*'))) {
-                checkText(text_[pos_], t.line);
+                checkWordByte(t.line, t.text);
                 t.text += text_[pos_++];
             }
         }
@@ -215,6 +253,9 @@ Token Lexer::scanToken() {
         ++pos_;
         while (pos_ < text_.size() && isLetter(text_[pos_])) {
             t.text += text_[pos_++];
+        }
+        if (pos_ < text_.size() && static_cast<unsigned char>(text_[pos_]) >= 0x80) {
+            checkWordByte(t.line, t.text);
         }
         if (t.text.size() == 1) {
             fail(t.line, "'#' without a directive name");
@@ -251,7 +292,7 @@ Token Lexer::scanToken() {
         if (w == '/' && (at(pos_ + 1) == '/' || at(pos_ + 1) == '*')) {
             break;
         }
-        checkText(w, t.line);
+        checkWordByte(t.line, t.text);
         if (w == '(') {
             if (!parensAllowed) {
                 break;

@@ -34,6 +34,9 @@ private:
     Token scan();     ///< scanToken() with Token::end set
     Token scanToken();
     void checkText(char c, int line) const;
+    /// The byte at pos_ inside a word: a control or non-ASCII character is an error that
+    /// names it ("U+00A0 no-break space after 'dx'"); 'before' is the word read so far.
+    void checkWordByte(int line, const std::string& before) const;
     void skipSpaceAndComments();
     [[noreturn]] void fail(int line, const std::string& message) const;
     char at(std::size_t i) const { return i < text_.size() ? text_[i] : '\0'; }

@@ -5,6 +5,7 @@
 #include "core/Types.hpp"
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace wcsph::io::detail {
@@ -34,8 +35,17 @@ struct ParsedField {
     std::vector<int> valueLines; ///< ascii, when asked for: the line of each value
 };
 
-/// Read a field file of class 'cls' (see FieldReader.cpp). Throws InputError.
+/// The most values a field file may declare in the uniform form N{value} (the particle
+/// limit of jumpGenerate), and the largest field file read (a field of that many vectors in
+/// ascii at full precision is about 3 GB).
+inline constexpr std::size_t maxFieldValues = 50000000;
+inline constexpr std::size_t maxFieldFileSize = std::size_t(4) << 30;
+
+/// Read a field file of class 'cls' (see FieldReader.cpp). Throws InputError. A uniform
+/// list N{value} with N above maxCount is refused before anything is allocated; the
+/// message names the limit as 'countLimitWhat'.
 ParsedField parseField(const std::filesystem::path& file, FieldClass cls,
-                       bool wantLines = false);
+                       bool wantLines = false, std::size_t maxCount = maxFieldValues,
+                       const std::string& countLimitWhat = "the limit of values in a field file");
 
 } // namespace wcsph::io::detail

@@ -7,6 +7,8 @@
 
 #include "core/Error.hpp"
 #include "io/dictionary/Dictionary.hpp"
+#include "io/format/RegularFile.hpp"
+#include "io/format/TextBytes.hpp"
 #include "io/format/WriteOptions.hpp"
 
 #include <algorithm>
@@ -28,19 +30,24 @@ static_assert(sizeof(double) == 8 && sizeof(Label) == 8, "arch is LSB;label=64;s
 
 class FieldReader {
 public:
-    FieldReader(const std::filesystem::path& file, FieldClass cls, bool wantLines)
-        : fileName_(file.string()), cls_(cls), wantLines_(wantLines) {
+    FieldReader(const std::filesystem::path& file, FieldClass cls, bool wantLines,
+                std::size_t maxCount, const std::string& countLimitWhat)
+        : fileName_(file.string()), cls_(cls), wantLines_(wantLines), maxCount_(maxCount),
+          countLimitWhat_(countLimitWhat) {
         std::error_code ec;
         if (std::filesystem::is_directory(file, ec)) {
             throw InputError(fileName_, 0, "", "is a directory, expected a field file");
         }
-        std::ifstream is(file, std::ios::binary);
-        if (!is) {
-            throw InputError(fileName_, 0, "", "cannot open file");
+        // A regular file only (a named pipe blocks, /dev/zero never ends), and no larger
+        // than maxFieldFileSize: see io/format/RegularFile.hpp.
+        FileRead r = readRegularFile(file, maxFieldFileSize);
+        if (r.status != FileStatus::ok) {
+            throw InputError(fileName_, 0, "",
+                             r.status == FileStatus::notRegular && r.problem == "is a directory"
+                                 ? "is a directory, expected a field file"
+                                 : r.problem);
         }
-        std::ostringstream ss;
-        ss << is.rdbuf();
-        text_ = ss.str();
+        text_ = std::move(r.text);
     }
 
     ParsedField parse() {
@@ -136,8 +143,16 @@ private:
         return text_.substr(start, pos_ - start);
     }
 
+    /// A token quoted for a message; odd bytes (binary data, a no-break space) are named,
+    /// never printed raw.
     static std::string shown(const std::string& tok) {
-        return tok.empty() ? "end of file" : "'" + tok + "'";
+        return tok.empty() ? "end of file" : "'" + printable(tok) + "'";
+    }
+
+    /// "value N: U+00A0 no-break space before '1011'" for a token with odd bytes, "" else.
+    static std::string oddBytes(std::size_t index, const std::string& tok) {
+        const std::string odd = describeOddBytes(tok);
+        return odd.empty() ? odd : "value " + std::to_string(index) + ": " + odd;
     }
 
     // ---- header: the dictionary's lexer and parser, stopped at the header's '}' ----
@@ -188,6 +203,7 @@ private:
             throw errorAt(countPos, "", "expected the number of values, found " + shown(t));
         }
         out_.count = static_cast<std::size_t>(n);
+        countPos_ = countPos;
         if (out_.binary) {
             readBinary(countPos);
         } else {
@@ -289,6 +305,9 @@ private:
         double v = 0;
         const auto res = std::from_chars(first, last, v);
         if (tok.empty() || res.ec != std::errc() || res.ptr != last) {
+            if (const std::string odd = oddBytes(index, tok); !odd.empty()) {
+                throw errorAt(tokenPos_, "", odd);
+            }
             if (res.ec == std::errc::result_out_of_range) {
                 throw errorAt(tokenPos_, "",
                               "value " + std::to_string(index) + " is out of range: '" + tok + "'");
@@ -312,6 +331,9 @@ private:
         }
         const auto res = std::from_chars(first, last, v);
         if (tok.empty() || res.ec != std::errc() || res.ptr != last) {
+            if (const std::string odd = oddBytes(index, tok); !odd.empty()) {
+                throw errorAt(tokenPos_, "", odd);
+            }
             throw errorAt(tokenPos_, "", "value " + std::to_string(index) +
                                              ": expected an integer, found " + shown(tok));
         }
@@ -364,9 +386,13 @@ private:
         std::string t = token();
         if (t == "{") {
             // OpenFOAM's uniform list form: N{value}.
+            // The count is all the file says about the size: bound it before allocating.
             const std::size_t n = out_.count;
-            if (n > (std::size_t(1) << 32)) {
-                throw errorAt(tokenPos_, "", "count " + std::to_string(n) + " is too large");
+            if (n > maxCount_) {
+                throw errorAt(countPos_, "",
+                              "count " + std::to_string(n) + " of the uniform list " +
+                                  std::to_string(n) + "{...} is more than " + countLimitWhat_ +
+                                  " (" + std::to_string(maxCount_) + ")");
             }
             out_.count = 1;
             if (!readValue(0)) {
@@ -423,6 +449,9 @@ private:
     std::string fileName_;
     FieldClass cls_;
     bool wantLines_;
+    std::size_t maxCount_;
+    std::string countLimitWhat_;
+    std::size_t countPos_ = 0;
     std::string text_;
     std::size_t pos_ = 0;
     std::size_t tokenPos_ = 0;
@@ -433,8 +462,9 @@ private:
 
 } // namespace
 
-ParsedField parseField(const std::filesystem::path& file, FieldClass cls, bool wantLines) {
-    return FieldReader(file, cls, wantLines).parse();
+ParsedField parseField(const std::filesystem::path& file, FieldClass cls, bool wantLines,
+                       std::size_t maxCount, const std::string& countLimitWhat) {
+    return FieldReader(file, cls, wantLines, maxCount, countLimitWhat).parse();
 }
 
 } // namespace wcsph::io::detail

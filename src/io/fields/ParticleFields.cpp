@@ -6,6 +6,7 @@
 #include "core/Error.hpp"
 #include "io/fields/FieldFile.hpp"
 
+#include <sstream>
 #include <unordered_map>
 
 namespace wcsph::io {
@@ -24,6 +25,43 @@ std::vector<Vector2> toVectors(const std::vector<double>& r) {
     return v;
 }
 
+const char* kindName(Label k) {
+    switch (k) {
+    case 0: return "fluid";
+    case 1: return "wall";
+    case 2: return "inlet";
+    case 3: return "outlet";
+    default: return "?";
+    }
+}
+
+/// Index of the first vector whose z component is not 0, or npos. The solver is 2D: a z
+/// component the reader dropped silently would be a silently different input.
+std::size_t firstNonZeroZ(const std::vector<double>& r) {
+    for (std::size_t i = 2; i < r.size(); i += 3) {
+        if (r[i] != 0.0) {
+            return i / 3;
+        }
+    }
+    return std::string::npos;
+}
+
+std::string zMessage(std::size_t i, const std::string& who, double z) {
+    std::ostringstream os;
+    os.precision(6);
+    os << who << ": z component " << z << " is not 0 (the solver is 2D)";
+    (void)i;
+    return os.str();
+}
+
+void checkZ(const std::filesystem::path& file, const ParsedField& f) {
+    const std::size_t i = firstNonZeroZ(f.real);
+    if (i != std::string::npos) {
+        throw InputError(file.string(), fieldValueLine(file, i), "",
+                         zMessage(i, "value " + std::to_string(i), f.real[3 * i + 2]));
+    }
+}
+
 void checkCount(const std::filesystem::path& file, const ParsedField& f, std::size_t n) {
     if (f.count != n) {
         throw InputError(file.string(), f.countLine, "",
@@ -39,7 +77,9 @@ std::vector<Scalar> readScalarField(const std::filesystem::path& file) {
 }
 
 std::vector<Vector2> readVectorField(const std::filesystem::path& file) {
-    return toVectors(parseField(file, FieldClass::vector).real);
+    const ParsedField f = parseField(file, FieldClass::vector);
+    checkZ(file, f);
+    return toVectors(f.real);
 }
 
 std::vector<Label> readLabelField(const std::filesystem::path& file) {
@@ -88,14 +128,33 @@ ParticleSet readParticles(const std::filesystem::path& dir) {
     const ParsedField pos = parseField(dir / "positions", FieldClass::vector);
     const std::size_t n = pos.count;
     ps.position = toVectors(pos.real);
+    // The first non-zero z of each vector field, reported once kind and id are known.
+    struct ZError {
+        std::filesystem::path file;
+        std::size_t index = std::string::npos;
+        double z = 0;
+    };
+    std::vector<ZError> zErrors;
+    const auto noteZ = [&](const std::filesystem::path& file, const ParsedField& f) {
+        const std::size_t i = firstNonZeroZ(f.real);
+        if (i != std::string::npos) {
+            zErrors.push_back({file, i, f.real[3 * i + 2]});
+        }
+    };
+    noteZ(dir / "positions", pos);
+    // The other fields hold as many values as positions: a uniform list N{v} with a
+    // larger N is refused before it is allocated.
+    const std::string limitWhat = "the " + std::to_string(n) + " values of " +
+                                  (dir / "positions").string();
 
     const auto vectorField = [&](const char* name) {
-        const ParsedField f = parseField(dir / name, FieldClass::vector);
+        const ParsedField f = parseField(dir / name, FieldClass::vector, false, n, limitWhat);
         checkCount(dir / name, f, n);
+        noteZ(dir / name, f);
         return toVectors(f.real);
     };
     const auto scalarField = [&](const char* name) {
-        ParsedField f = parseField(dir / name, FieldClass::scalar);
+        ParsedField f = parseField(dir / name, FieldClass::scalar, false, n, limitWhat);
         checkCount(dir / name, f, n);
         return std::move(f.real);
     };
@@ -106,7 +165,7 @@ ParticleSet readParticles(const std::filesystem::path& dir) {
 
     {
         const auto file = dir / "kind";
-        const ParsedField f = parseField(file, FieldClass::label, true);
+        const ParsedField f = parseField(file, FieldClass::label, true, n, limitWhat);
         checkCount(file, f, n);
         ps.kind.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -121,7 +180,7 @@ ParticleSet readParticles(const std::filesystem::path& dir) {
     }
     {
         const auto file = dir / "id";
-        ParsedField f = parseField(file, FieldClass::label, true);
+        ParsedField f = parseField(file, FieldClass::label, true, n, limitWhat);
         checkCount(file, f, n);
         std::unordered_map<Label, std::size_t> seen;
         seen.reserve(n);
@@ -140,6 +199,14 @@ ParticleSet readParticles(const std::filesystem::path& dir) {
         ps.mirror = vectorField("mirror");
     } else {
         ps.mirror.assign(n, Vector2::Zero());
+    }
+    for (const ZError& e : zErrors) {
+        const std::size_t i = e.index;
+        throw InputError(e.file.string(), fieldValueLine(e.file, i), "",
+                         zMessage(i, "particle " + std::to_string(i) + " (id " +
+                                         std::to_string(ps.id[i]) + ", " +
+                                         kindName(static_cast<Label>(ps.kind[i])) + ")",
+                                  e.z));
     }
     return ps;
 }
