@@ -10,6 +10,7 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -90,14 +91,62 @@ Time::Time(const fs::path& caseDir, TimeControls controls, bool forceLatest)
                                              startName_ + "'); nothing to run");
     }
 
+    checkRunLength();
+
     // Index of the last write time at or before the start, so the first write after a
-    // restart is the next multiple of writeInterval.
+    // restart is the next multiple of writeInterval (q is bounded by checkRunLength).
     if (writesAtMultiples()) {
         const double q = startValue_ / controls_.writeInterval();
         const double r = std::round(q);
         lastWriteIndex_ = static_cast<Label>(std::abs(q - r) <= 1e-9 * std::max(1.0, std::abs(q))
                                                  ? r
                                                  : std::floor(q));
+    }
+}
+
+void Time::checkRunLength() const {
+    const double span = controls_.endTime() - startValue_;
+    const auto show = [](double v) { return detail::shortest(v); };
+    const auto about = [](double v) {
+        std::ostringstream os;
+        os.precision(2);
+        os << v;
+        return os.str();
+    };
+    // Compared in double before any conversion: nothing here is cast to an integer.
+    if (writesAtMultiples()) {
+        const double writes = span / controls_.writeInterval();
+        if (!(writes <= TimeControls::maxWrites)) {
+            throw controls_.error("writeInterval",
+                                  show(controls_.writeInterval()) + " s would write about " +
+                                      about(writes) + " time folders from " + show(startValue_) +
+                                      " to endTime " + show(controls_.endTime()) +
+                                      ", more than the limit " + about(TimeControls::maxWrites));
+        }
+        const double k = startValue_ / controls_.writeInterval();
+        if (!(std::abs(k) <= 1e15)) {
+            throw controls_.error("writeInterval",
+                                  show(controls_.writeInterval()) + " s is too small for the start time " +
+                                      show(startValue_) + " (" + about(k) + " intervals)");
+        }
+    }
+    if (!controls_.adjustTimeStep()) {
+        const double steps = span / controls_.deltaT();
+        if (!(steps <= TimeControls::maxSteps)) {
+            throw controls_.error("deltaT", "a fixed deltaT of " + show(controls_.deltaT()) +
+                                                " s needs about " + about(steps) +
+                                                " time steps to endTime " + show(controls_.endTime()) +
+                                                ", more than the limit " + about(TimeControls::maxSteps));
+        }
+    }
+    if (std::isfinite(controls_.maxDeltaT())) {
+        const double steps = span / controls_.maxDeltaT();
+        if (!(steps <= TimeControls::maxSteps)) {
+            throw controls_.error("maxDeltaT", show(controls_.maxDeltaT()) + " s gives at least " +
+                                                   about(steps) + " time steps to endTime " +
+                                                   show(controls_.endTime()) + ", more than the limit " +
+                                                   about(TimeControls::maxSteps));
+        }
     }
 }
 

@@ -108,6 +108,10 @@ public:
     static bool readUniformTime(const std::filesystem::path& timeDir, TimeState& state);
 
 private:
+    /// At start-up: refuse a run that would write more than TimeControls::maxWrites time
+    /// folders (runTime, adjustableRunTime) or take more than TimeControls::maxSteps fixed
+    /// steps (adjustTimeStep off, or maxDeltaT), naming the entry and the count.
+    void checkRunLength() const;
     bool writesAtMultiples() const;
     /// DivergenceError unless dt is a positive number.
     void checkStep(Scalar dt) const;

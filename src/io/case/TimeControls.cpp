@@ -107,10 +107,16 @@ TimeControls::TimeControls(const Dictionary& dict) : dict_(dict) {
                                          : std::numeric_limits<Scalar>::infinity();
     if (dict.found("maxCo")) {
         maxCo_ = dict.get<double>("maxCo");
+        // Below 0.01 a run takes a hundred times the steps it needs (1e-300: for ever).
         if (!(maxCo_ > 0) || maxCo_ > 1) {
             throw dict.error("maxCo", "the CFL number must be in (0, 1], found " +
                                           detail::shortest(maxCo_) +
                                           (maxCo_ > 1 ? " (CFL above 1 is unstable)" : ""));
+        }
+        if (maxCo_ < 0.01) {
+            throw dict.error("maxCo", "the CFL number must be in 0.01 .. 1, found " +
+                                          detail::shortest(maxCo_) +
+                                          " (a run would take 100 times the steps it needs)");
         }
     }
 
@@ -128,6 +134,18 @@ TimeControls::TimeControls(const Dictionary& dict) : dict_(dict) {
     if (writeControl_ == WriteControl::timeStep && std::floor(writeInterval_) != writeInterval_) {
         throw dict.error("writeInterval", "with writeControl timeStep it is a number of steps "
                                           "(a positive integer), found " +
+                                              detail::shortest(writeInterval_));
+    }
+    if (writeControl_ == WriteControl::timeStep && writeInterval_ > maxSteps) {
+        // Compared in double before the cast to a step count (1e300 would be undefined).
+        throw dict.error("writeInterval", detail::shortest(writeInterval_) +
+                                              " time steps is more than the limit of a run (" +
+                                              detail::shortest(maxSteps) + " steps)");
+    }
+    if ((writeControl_ == WriteControl::clockTime || writeControl_ == WriteControl::cpuTime) &&
+        writeInterval_ < 1e-3) {
+        throw dict.error("writeInterval", "with writeControl clockTime or cpuTime it is in "
+                                          "seconds and must be at least 0.001, found " +
                                               detail::shortest(writeInterval_));
     }
     const std::string sa = dict.getChoiceOrDefault(

@@ -25,6 +25,12 @@ enum class StartFrom { startTime, firstTime, latestTime };
 
 class TimeControls {
 public:
+    /// Limits of a run checked at start-up (doc/reliability.md, "Issue 13: input files and
+    /// time controls"): the time folders it may write, and the time steps it may take
+    /// (the solver checks its estimated step against maxSteps too).
+    static constexpr double maxWrites = 1e5;
+    static constexpr double maxSteps = 1e9;
+
     /// Reads and checks every key; throws InputError naming the controlDict line.
     explicit TimeControls(const Dictionary& controlDict);
 

@@ -37,6 +37,21 @@ bool parseTimeName(const std::string& name, double& v) {
     return res.ec == std::errc() && res.ptr == last && std::isfinite(v);
 }
 
+/// One unit of the last digit a time name was written with ("0.01" -> 0.01, "1.5e-05"
+/// -> 1e-06, "12" -> 1): a uniform/time value within it of the name's value matches.
+double lastDigitUnit(const std::string& name) {
+    const std::size_t e = name.find_first_of("eE");
+    const std::string mant = name.substr(0, e);
+    int exponent = 0;
+    if (e != std::string::npos) {
+        std::from_chars(name.data() + e + 1 + (name[e + 1] == '+'), name.data() + name.size(),
+                        exponent);
+    }
+    const std::size_t dot = mant.find('.');
+    const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mant.size() - dot - 1);
+    return std::pow(10.0, exponent - decimals);
+}
+
 } // namespace
 
 void Time::writeUniformTime(const fs::path& timeDir) const {
@@ -70,6 +85,10 @@ std::vector<std::pair<Scalar, std::string>> Time::listTimes(const fs::path& case
         const std::string name = entry.path().filename().string();
         double v = 0;
         if (parseTimeName(name, v)) {
+            // A folder whose uniform/time disagrees with its name (a renamed or copied
+            // folder) is refused here, so that no application picks it by its name.
+            TimeState state;
+            readUniformTime(entry.path(), state);
             out.emplace_back(v, name);
         }
     }
@@ -97,6 +116,19 @@ bool Time::readUniformTime(const fs::path& timeDir, TimeState& state) {
     }
     if (s.index < 0) {
         throw d.error("index", "must be >= 0");
+    }
+    // The folder name is what every application selects and sorts by: it must say the
+    // time the folder holds (to the digits it was written with).
+    const std::string folder = timeDir.filename().string();
+    double named = 0;
+    if (parseTimeName(folder, named)) {
+        const double tol = lastDigitUnit(folder) + 1e-12 * std::max(std::abs(named), std::abs(s.value));
+        if (!(std::abs(s.value - named) <= tol)) {
+            throw d.error("value", detail::shortest(s.value) +
+                                       " does not match the folder name '" + folder +
+                                       "' (a renamed or copied time folder? rename it to its "
+                                       "time or remove it)");
+        }
     }
     state = s;
     return true;

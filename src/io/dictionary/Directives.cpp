@@ -10,8 +10,14 @@
 
 #include "io/dictionary/Parser.hpp"
 
+#include "io/format/RegularFile.hpp"
+#include "io/format/TextBytes.hpp"
+
 #include <cctype>
 #include <cstdlib>
+#include <iterator>
+
+#include <sys/stat.h>
 
 namespace wcsph::io::detail {
 
@@ -24,7 +30,68 @@ std::string envOrEmpty(const char* name) {
     return v ? std::string(v) : std::string();
 }
 
+/// The user's opt-in to includes outside the case and the project's etc/.
+bool outsideIncludesAllowed() {
+    const std::string v = envOrEmpty("WCSPH_ALLOW_OUTSIDE_INCLUDES");
+    return v == "1" || v == "yes" || v == "true" || v == "on";
+}
+
+/// The environment variables an include path may use (any other is refused by name, its
+/// value never printed).
+bool documentedVariable(const std::string& var) {
+    return var == "FOAM_CASE" || var == "WCSPH_PROJECT_DIR" || var == "WM_PROJECT_DIR";
+}
+
+/// 'p' lies inside 'root' (both canonical, or made so).
+bool isUnder(const fs::path& p, const fs::path& root) {
+    if (root.empty()) {
+        return false;
+    }
+    auto r = root.begin();
+    auto q = p.begin();
+    for (; r != root.end(); ++r, ++q) {
+        if (r->empty() && std::next(r) == root.end()) {
+            break; // a trailing '/' of the root
+        }
+        if (q == p.end() || *q != *r) {
+            return false;
+        }
+    }
+    return true;
+}
+
+fs::path canonicalOrEmpty(const fs::path& p) {
+    std::error_code ec;
+    fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    return ec ? fs::path() : c;
+}
+
 } // namespace
+
+std::vector<fs::path> projectEtcDirs() {
+    std::vector<fs::path> dirs;
+    for (const char* var : {"WCSPH_PROJECT_DIR", "WM_PROJECT_DIR"}) {
+        const std::string root = envOrEmpty(var);
+        if (!root.empty()) {
+            dirs.push_back(fs::path(root) / "etc");
+        }
+    }
+    // The executable's own project: bin/<app> or build/applications/<kind>/<app>/<app>
+    // lie a few levels below the folder that holds etc/caseDicts.
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        fs::path d = exe.parent_path();
+        for (int up = 0; up < 6 && !d.empty() && d != d.root_path(); ++up, d = d.parent_path()) {
+            if (fs::is_directory(d / "etc" / "caseDicts", ec)) {
+                dirs.push_back(d / "etc");
+                break;
+            }
+        }
+    }
+    return dirs;
+}
+
 
 void Parser::directive(Tree& dict, Scopes& scopes, int depth) {
     const Token dir = lex_.next();
@@ -83,7 +150,11 @@ void Parser::remove(Tree& dict, const Token& dir) {
 }
 
 fs::path Parser::includePath(const Token& dir, const std::string& name) const {
-    // Expand $VAR / ${VAR} and OpenFOAM's <case>, <system>, <constant> tags.
+    // Expand OpenFOAM's <case>, <system>, <constant> tags and the documented variables
+    // $FOAM_CASE, $WCSPH_PROJECT_DIR, $WM_PROJECT_DIR (also as ${...}). Any other variable
+    // is refused by name: its value (a secret, a home folder) is never read into a path
+    // nor printed, unless WCSPH_ALLOW_OUTSIDE_INCLUDES=1.
+    const std::string key = dir.text + " \"" + io::printable(name) + "\"";
     std::string s;
     for (std::size_t i = 0; i < name.size();) {
         if (name[i] == '$') {
@@ -92,7 +163,7 @@ fs::path Parser::includePath(const Token& dir, const std::string& name) const {
             if (j < name.size() && name[j] == '{') {
                 const std::size_t close = name.find('}', j);
                 if (close == std::string::npos) {
-                    fail(dir.line, dir.text, "unterminated '${' in file name '" + name + "'");
+                    fail(dir.line, key, "unterminated '${' in the file name");
                 }
                 var = name.substr(j + 1, close - j - 1);
                 j = close + 1;
@@ -102,14 +173,21 @@ fs::path Parser::includePath(const Token& dir, const std::string& name) const {
                     var += name[j++];
                 }
             }
+            if (!documentedVariable(var) && !outsideIncludesAllowed()) {
+                fail(dir.line, key,
+                     "environment variables are not expanded in include paths: '$" +
+                         io::printable(var) +
+                         "' is not one of $FOAM_CASE, $WCSPH_PROJECT_DIR, $WM_PROJECT_DIR (use "
+                         "<case>, <system>, <constant> or a path relative to the file; "
+                         "WCSPH_ALLOW_OUTSIDE_INCLUDES=1 lifts the restriction)");
+            }
             std::string value = envOrEmpty(var.c_str());
             if (var == "FOAM_CASE" && value.empty()) {
                 value = ctx_.caseDir.string();
             }
             if (value.empty()) {
-                fail(dir.line, dir.text,
-                     "environment variable '" + var + "' in file name '" + name +
-                         "' is not set");
+                fail(dir.line, key,
+                     "environment variable '" + io::printable(var) + "' is not set");
             }
             s += value;
             i = j;
@@ -132,6 +210,29 @@ fs::path Parser::includePath(const Token& dir, const std::string& name) const {
     return p.lexically_normal();
 }
 
+bool Parser::insideCase(const fs::path& path) const {
+    const fs::path c = canonicalOrEmpty(path);
+    return !c.empty() && isUnder(c, canonicalOrEmpty(ctx_.caseDir));
+}
+
+void Parser::checkConfined(const Token& dir, const std::string& name,
+                           const fs::path& path) const {
+    if (insideCase(path) || outsideIncludesAllowed()) {
+        return;
+    }
+    const fs::path c = canonicalOrEmpty(path);
+    for (const fs::path& etc : projectEtcDirs()) {
+        const fs::path e = canonicalOrEmpty(etc);
+        if (!c.empty() && isUnder(c, e)) {
+            return;
+        }
+    }
+    const std::string key = dir.text + " \"" + io::printable(name) + "\"";
+    fail(dir.line, key,
+         std::string("outside the case: includes are confined to the case and the project's etc/ "
+             "(WCSPH_ALLOW_OUTSIDE_INCLUDES=1 lifts the restriction)"));
+}
+
 void Parser::include(Tree& dict, Scopes& scopes, int depth, const Token& dir) {
     const std::string& name = dir.text;
     const bool optional = name == "#sinclude" || name == "#includeIfPresent" ||
@@ -150,10 +251,10 @@ void Parser::include(Tree& dict, Scopes& scopes, int depth, const Token& dir) {
     fs::path path;
     if (etc) {
         // Project etc/ first, then OpenFOAM's, as #includeEtc searches the etc folders.
-        for (const char* var : {"WCSPH_PROJECT_DIR", "WM_PROJECT_DIR"}) {
-            const std::string root = envOrEmpty(var);
-            if (!root.empty() && fs::is_regular_file(fs::path(root) / "etc" / fileTok.text)) {
-                path = fs::path(root) / "etc" / fileTok.text;
+        std::error_code ec;
+        for (const fs::path& etcDir : projectEtcDirs()) {
+            if (fs::is_regular_file(etcDir / fileTok.text, ec)) {
+                path = etcDir / fileTok.text;
                 break;
             }
         }
@@ -168,13 +269,21 @@ void Parser::include(Tree& dict, Scopes& scopes, int depth, const Token& dir) {
     } else {
         path = includePath(dir, fileTok.text);
     }
+    // Confined before anything else is said about the file: not even whether it exists.
+    checkConfined(dir, fileTok.text, path);
 
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) {
         if (optional) {
             return;
         }
-        fail(dir.line, name, "cannot open file '" + path.string() + "'");
+        std::string why;
+        struct stat st {};
+        if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+            why = S_ISDIR(st.st_mode) ? ": is a directory"
+                                      : ": not a regular file (" + io::fileKindName(st.st_mode) + ")";
+        }
+        fail(dir.line, name, "cannot open file '" + path.string() + "'" + why);
     }
     const fs::path canonical = fs::weakly_canonical(path, ec);
     for (const fs::path& p : ctx_.includeStack) {
@@ -192,9 +301,21 @@ void Parser::include(Tree& dict, Scopes& scopes, int depth, const Token& dir) {
     }
 
     ctx_.includeStack.push_back(canonical);
-    Lexer sub(text, path.string());
-    Parser parser(ctx_, sub, depth);
-    parser.parseEntries(dict, scopes, depth, 0, "");
+    const bool outside = !insideCase(path) && !etc;
+    try {
+        Lexer sub(text, path.string());
+        Parser parser(ctx_, sub, depth);
+        parser.parseEntries(dict, scopes, depth, 0, "");
+    } catch (const InputError& e) {
+        if (!outside) {
+            throw;
+        }
+        // An error in a file outside the case (allowed by WCSPH_ALLOW_OUTSIDE_INCLUDES)
+        // names the file and line only: its text is not echoed into the case's log.
+        throw InputError(e.file(), e.line(), "",
+                         "error in a file outside the case, included from " + file_ + ":" +
+                             std::to_string(dir.line) + " (its text is not shown)");
+    }
     ctx_.includeStack.pop_back();
 }
 

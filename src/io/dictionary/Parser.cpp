@@ -22,6 +22,9 @@ Context makeContext(const std::string& fileName) {
     const fs::path dir = file.parent_path();
     const std::string leaf = dir.filename().string();
     ctx.caseDir = (leaf == "system" || leaf == "constant") ? dir.parent_path() : dir;
+    if (leaf == "uniform") { // <time>/uniform/time: the case is two levels up
+        ctx.caseDir = dir.parent_path().parent_path();
+    }
     if (ctx.caseDir.empty()) {
         ctx.caseDir = ".";
     }

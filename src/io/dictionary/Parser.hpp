@@ -66,6 +66,12 @@ private:
     void directive(Tree& dict, Scopes& scopes, int depth);
     void include(Tree& dict, Scopes& scopes, int depth, const Token& dir);
     std::filesystem::path includePath(const Token& dir, const std::string& name) const;
+    /// 'path' lies in the case folder (after resolving '..' and links).
+    bool insideCase(const std::filesystem::path& path) const;
+    /// Refuse an include outside the case and the project's etc/ folders, naming it as
+    /// written (see Directives.cpp).
+    void checkConfined(const Token& dir, const std::string& name,
+                       const std::filesystem::path& path) const;
     void remove(Tree& dict, const Token& dir);
 
     Context& ctx_;
@@ -73,6 +79,10 @@ private:
     std::string file_;
     int includeDepth_;
 };
+
+/// The etc/ folders #includeEtc searches, in order: $WCSPH_PROJECT_DIR/etc,
+/// $WM_PROJECT_DIR/etc, then the etc/ of the project the executable belongs to.
+std::vector<std::filesystem::path> projectEtcDirs();
 
 /// Levels of dictionary nesting below 'tree' (0 for a primitive entry).
 int treeDepth(const Tree& tree);

@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 #include "generation/ChannelGeometry.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
+#include "io/case/TimeControls.hpp"
 #include "io/case/TimeFolder.hpp"
 
 #include <charconv>
@@ -51,6 +52,7 @@ GenerateInput readInput(const fs::path& caseDir) {
     if (fs::exists(caseFile(caseDir, "system/controlDict"))) {
         control = std::make_unique<Dictionary>(
             Dictionary::read(caseFile(caseDir, "system/controlDict")));
+        io::TimeControls checked(*control); // every entry type- and range-checked, as wcsphFoam does
     }
     return parseInput(gen, phys, schemes.get(), control.get());
 }
