@@ -122,7 +122,7 @@ bool Time::readUniformTime(const fs::path& timeDir, TimeState& state) {
     const std::string folder = timeDir.filename().string();
     double named = 0;
     if (parseTimeName(folder, named)) {
-        const double tol = lastDigitUnit(folder) + 1e-12 * std::max(std::abs(named), std::abs(s.value));
+        const double tol = 0.5 * lastDigitUnit(folder) * (1 + 1e-9) + 1e-12 * std::max(std::abs(named), std::abs(s.value));
         if (!(std::abs(s.value - named) <= tol)) {
             throw d.error("value", detail::shortest(s.value) +
                                        " does not match the folder name '" + folder +
