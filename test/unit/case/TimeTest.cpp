@@ -428,3 +428,45 @@ TEST_F(TimeTest, CollapsedTimeStepIsADivergence) {
     EXPECT_THROW(t.adjustDeltaT(std::nan("")), DivergenceError);
     EXPECT_THROW(t.advance(-1), DivergenceError);
 }
+
+// ---------------------------------------------------------------- issue 13
+
+TEST_F(TimeTest, RunLengthIsBoundedAtStartUp) {
+    std::string e = errorOf([&] { Time(case_, control(basic({{"writeInterval", "1e-300"}}))); });
+    EXPECT_NE(e.find("writeInterval: 1e-300 s would write about 1e+300 time folders from 0 to "
+                     "endTime 1, more than the limit 1e+05"),
+              std::string::npos) << e;
+    e = errorOf([&] { Time(case_, control(basic({{"maxDeltaT", "1e-300"}}))); });
+    EXPECT_NE(e.find("maxDeltaT: 1e-300 s gives at least 1e+300 time steps"), std::string::npos) << e;
+    e = errorOf([&] {
+        Time(case_, control(basic({{"deltaT", "1e-12"}, {"adjustTimeStep", "no"}})));
+    });
+    EXPECT_NE(e.find("deltaT: a fixed deltaT of 1e-12 s needs about 1e+12 time steps"),
+              std::string::npos) << e;
+    e = errorOf([&] {
+        Time(case_, control(basic({{"writeControl", "timeStep"}, {"writeInterval", "1e300"}})));
+    });
+    EXPECT_NE(e.find("writeInterval: 1e+300 time steps is more than the limit"), std::string::npos) << e;
+    e = errorOf([&] { Time(case_, control(basic({{"maxCo", "1e-300"}}))); });
+    EXPECT_NE(e.find("maxCo: the CFL number must be in 0.01 .. 1, found 1e-300"), std::string::npos) << e;
+    EXPECT_NO_THROW(Time(case_, control(basic({{"writeInterval", "1e-5"}}))));
+}
+
+TEST_F(TimeTest, FolderNameMustMatchUniformTime) {
+    fs::create_directories(case_ / "0.5" / "uniform");
+    std::ofstream(case_ / "0.5" / "uniform" / "time")
+        << "FoamFile\n{\n    format ascii;\n    class dictionary;\n    object time;\n}\n"
+           "value 0.02;\nname \"0.02\";\nindex 2;\ndeltaT 0.01;\n";
+    const std::string e = errorOf([&] { Time::listTimes(case_); });
+    EXPECT_NE(e.find("0.5/uniform/time:7: value: 0.02 does not match the folder name '0.5'"),
+              std::string::npos) << e;
+    fs::rename(case_ / "0.5", case_ / "0.02");
+    EXPECT_EQ(Time::listTimes(case_).size(), 2u); // 0 and 0.02
+}
+
+TEST_F(TimeTest, UnusedEntriesAreChecked) {
+    const std::string e = errorOf([&] {
+        Time(case_, control(basic({{"startFrom", "latestTime"}, {"startTime", "word"}})));
+    });
+    EXPECT_NE(e.find("startTime: expected a number, found 'word'"), std::string::npos) << e;
+}

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <string>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 using wcsph::InputError;
@@ -657,4 +658,63 @@ TEST(DictionaryWrite, ReadableByFoamDictionary) {
     EXPECT_DOUBLE_EQ(back.subDict("inlet").get<double>("depth"), 0.01);
     EXPECT_DOUBLE_EQ(back.get<std::vector<Vector2>>("probes")[1].x(), 0.5);
     fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------- issue 13: files, bytes, includes
+
+TEST(DictionaryIssue13, NonRegularFilesAreRefusedWithoutBlocking) {
+    const fs::path dir = fs::temp_directory_path() / ("wcsph-dict13-" + std::to_string(getpid()));
+    fs::create_directories(dir / "system");
+    const fs::path fifo = dir / "system" / "controlDict";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(errorOf([&] { Dictionary::read(fifo); }),
+              fifo.string() + ": not a regular file (a named pipe)");
+    EXPECT_EQ(errorOf([] { Dictionary::read("/dev/zero"); }),
+              "/dev/zero: not a regular file (a character device)");
+    fs::remove_all(dir);
+}
+
+TEST(DictionaryIssue13, OddBytesAreNamedNotPrinted) {
+    EXPECT_EQ(parseError("\xEF\xBB\xBF" "a 1;\n"),
+              "f:1: byte-order mark (U+FEFF) at the start of the file: save it as UTF-8 "
+              "without BOM (or plain ASCII)");
+    const std::string nbsp = parseError("dx\xC2\xA0" "0.01;\n");
+    EXPECT_EQ(nbsp.rfind("f:1: U+00A0 no-break space after 'dx'", 0), 0u) << nbsp;
+    const std::string before = parseError("dx \xC2\xA0" "0.01;\n");
+    EXPECT_NE(before.find("U+00A0 no-break space before '0.01'"), std::string::npos) << before;
+    const std::string bad = parseError("a b\xFF;\n");
+    EXPECT_NE(bad.find("byte 0xff (not UTF-8 text) after 'b'"), std::string::npos) << bad;
+    EXPECT_EQ(bad.find('\xFF'), std::string::npos);
+    // UTF-8 in strings and comments is text.
+    EXPECT_EQ(parseError("// caf\xC3\xA9\ntitle \"caf\xC3\xA9\";\n"), "<no error>");
+}
+
+TEST(DictionaryIssue13, IncludesAreConfinedToTheCase) {
+    const fs::path root = fs::temp_directory_path() / ("wcsph-inc13-" + std::to_string(getpid()));
+    fs::create_directories(root / "case" / "system");
+    fs::create_directories(root / "outside");
+    std::ofstream(root / "outside" / "secret") << "SECRET-LINE\n";
+    std::ofstream(root / "case" / "system" / "inc") << "b 2;\n";
+    const std::string file = (root / "case" / "system" / "controlDict").string();
+    EXPECT_EQ(Dictionary::parse("#include \"inc\"\na 1;\n", file).get<int>("b"), 2);
+    for (const std::string& inc : {std::string("../../outside/secret"),
+                                   (root / "outside" / "secret").string(),
+                                   std::string("/etc/passwd")}) {
+        const std::string e = errorOf([&] { Dictionary::parse("#include \"" + inc + "\"\n", file); });
+        EXPECT_NE(e.find(":1: #include \"" + inc + "\": outside the case"), std::string::npos) << e;
+        EXPECT_EQ(e.find("SECRET-LINE"), std::string::npos);
+    }
+    ::setenv("WCSPH_TEST_SECRET", "ENV-SECRET", 1);
+    const std::string env = errorOf([&] { Dictionary::parse("#include \"$WCSPH_TEST_SECRET\"\n", file); });
+    EXPECT_NE(env.find("#include \"$WCSPH_TEST_SECRET\": environment variables are not expanded"),
+              std::string::npos) << env;
+    EXPECT_EQ(env.find("ENV-SECRET"), std::string::npos);
+    // Opted in: the file is read, and an error inside it names file and line only.
+    ::setenv("WCSPH_ALLOW_OUTSIDE_INCLUDES", "1", 1);
+    const std::string in = errorOf([&] { Dictionary::parse("#include \"../../outside/secret\"\n", file); });
+    EXPECT_NE(in.find("secret:1: error in a file outside the case"), std::string::npos) << in;
+    EXPECT_EQ(in.find("SECRET-LINE"), std::string::npos) << in;
+    ::unsetenv("WCSPH_ALLOW_OUTSIDE_INCLUDES");
+    ::unsetenv("WCSPH_TEST_SECRET");
+    fs::remove_all(root);
 }

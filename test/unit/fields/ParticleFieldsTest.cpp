@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -403,4 +404,45 @@ TEST_F(FieldFiles, DamagedFilesGiveInputErrorsOnly) {
             }
         }
     }
+}
+
+// ---------------------------------------------------------------- issue 13
+
+TEST_F(FieldFiles, NonRegularFieldFileIsRefused) {
+    ASSERT_EQ(::mkfifo((dir_ / "rho").c_str(), 0600), 0);
+    EXPECT_EQ(errorOf([&] { readScalarField(dir_ / "rho"); }),
+              (dir_ / "rho").string() + ": not a regular file (a named pipe)");
+    EXPECT_EQ(errorOf([&] { readScalarField("/dev/zero"); }),
+              "/dev/zero: not a regular file (a character device)");
+}
+
+TEST_F(FieldFiles, UniformListCountIsBoundedBeforeAllocating) {
+    spit(dir_ / "rho", asciiScalarFile("scalarField", "4294967296{1000}\n"));
+    const std::string e = errorOf([&] { readScalarField(dir_ / "rho"); });
+    EXPECT_NE(e.find("rho:8: count 4294967296 of the uniform list 4294967296{...} is more than "
+                     "the limit of values in a field file (50000000)"),
+              std::string::npos) << e;
+    spit(dir_ / "rho", asciiScalarFile("scalarField", "3{1000}\n"));
+    EXPECT_EQ(readScalarField(dir_ / "rho"), std::vector<double>(3, 1000.0));
+}
+
+TEST_F(FieldFiles, OddBytesInAsciiValuesAreNamed) {
+    spit(dir_ / "rho", asciiScalarFile("scalarField", "1\n(\n\xC2\xA0" "1011\n)\n"));
+    EXPECT_EQ(errorOf([&] { readScalarField(dir_ / "rho"); }),
+              (dir_ / "rho").string() + ":10: value 0: U+00A0 no-break space before '1011'");
+    spit(dir_ / "rho", asciiScalarFile("scalarField", "1\n(\n\x01\x02\xff\xfe\n)\n"));
+    EXPECT_EQ(errorOf([&] { readScalarField(dir_ / "rho"); }),
+              (dir_ / "rho").string() + ":10: value 0: control character 0x01 (not a text file?)");
+}
+
+TEST_F(FieldFiles, NonZeroZComponentIsRefused) {
+    ParticleSet ps = randomSet(5);
+    writeParticles(dir_, ps, ascii());
+    spit(dir_ / "U", asciiScalarFile("vectorField", "5\n(\n(0 0 0)\n(0 0 0)\n(0 0 0.5)\n(0 0 0)\n(0 0 0)\n)\n")
+                         .replace(0, 0, ""));
+    const std::string e = errorOf([&] { readParticles(dir_); });
+    EXPECT_NE(e.find("U:12: particle 2 (id 27, inlet): z component 0.5 is not 0 (the solver is 2D)"),
+              std::string::npos) << e;
+    EXPECT_NE(errorOf([&] { readVectorField(dir_ / "U"); }).find("value 2: z component 0.5 is not 0"),
+              std::string::npos);
 }
