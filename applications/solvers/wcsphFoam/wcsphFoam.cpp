@@ -41,6 +41,7 @@ int solve(const Args& args) {
     std::signal(SIGTERM, onSignal);
     output.startLoop();
     while (runTime.running()) {
+        runTime.readIfModified(); // runTimeModifiable yes: controlDict edits apply
         if (const int sig = stopSignal.exchange(0)) {
             output.printSignal(sig);
             runTime.requestWriteNow();

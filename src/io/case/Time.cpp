@@ -10,6 +10,7 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <iostream>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -92,6 +93,11 @@ Time::Time(const fs::path& caseDir, TimeControls controls, bool forceLatest)
     }
 
     checkRunLength();
+    if (controls_.runTimeModifiable()) {
+        std::error_code ec;
+        controlMtime_ = fs::last_write_time(controls_.fileName(), ec);
+        lastModCheck_ = wallSeconds();
+    }
 
     // Index of the last write time at or before the start, so the first write after a
     // restart is the next multiple of writeInterval (q is bounded by checkRunLength).
@@ -101,6 +107,72 @@ Time::Time(const fs::path& caseDir, TimeControls controls, bool forceLatest)
         lastWriteIndex_ = static_cast<Label>(std::abs(q - r) <= 1e-9 * std::max(1.0, std::abs(q))
                                                  ? r
                                                  : std::floor(q));
+    }
+}
+
+bool Time::readIfModified() {
+    if (!controls_.runTimeModifiable()) {
+        return false;
+    }
+    const double now = wallSeconds();
+    if (now - lastModCheck_ < 1.0) {
+        return false;
+    }
+    lastModCheck_ = now;
+    std::error_code ec;
+    const std::string file = controls_.fileName();
+    const auto mtime = fs::last_write_time(file, ec);
+    if (ec || mtime == controlMtime_) {
+        return false;
+    }
+    controlMtime_ = mtime;
+    try {
+        TimeControls next{Dictionary::read(file)};
+        if (!(next.endTime() > state_.value)) {
+            throw next.error("endTime", "endTime " + detail::shortest(next.endTime()) +
+                                            " is not after the current time " +
+                                            detail::shortest(state_.value));
+        }
+        // The same bounds as at start-up, from now on.
+        Time probe(*this);
+        probe.controls_ = next;
+        probe.startValue_ = state_.value;
+        probe.checkRunLength();
+
+        std::string changed;
+        const auto note = [&](const char* key, const std::string& from, const std::string& to) {
+            if (from != to) {
+                changed += std::string(changed.empty() ? "" : ", ") + key + " " + from + " -> " + to;
+            }
+        };
+        const auto num = [](double v) { return detail::shortest(v); };
+        note("endTime", num(controls_.endTime()), num(next.endTime()));
+        note("writeInterval", num(controls_.writeInterval()), num(next.writeInterval()));
+        static const char* wcName[] = {"adjustableRunTime", "runTime", "timeStep", "clockTime",
+                                       "cpuTime"};
+        static const char* saName[] = {"endTime", "writeNow", "noWriteNow", "nextWrite"};
+        note("writeControl", wcName[static_cast<int>(controls_.writeControl())],
+             wcName[static_cast<int>(next.writeControl())]);
+        note("purgeWrite", std::to_string(controls_.purgeWrite()), std::to_string(next.purgeWrite()));
+        note("stopAt", saName[static_cast<int>(controls_.stopAt())],
+             saName[static_cast<int>(next.stopAt())]);
+        note("deltaT", num(controls_.deltaT()), num(next.deltaT()));
+        note("maxDeltaT", num(controls_.maxDeltaT()), num(next.maxDeltaT()));
+        note("writePrecision", std::to_string(controls_.writePrecision()),
+             std::to_string(next.writePrecision()));
+        controls_ = std::move(next);
+        if (writesAtMultiples()) {
+            const double q = state_.value / controls_.writeInterval();
+            lastWriteIndex_ = static_cast<Label>(std::floor(q + 1e-9 * std::max(1.0, std::abs(q))));
+        }
+        std::cout << "controlDict modified at t = " << detail::shortest(state_.value) << ": "
+                  << (changed.empty() ? std::string("no time or write control changed") : changed)
+                  << std::endl;
+        return true;
+    } catch (const Error& e) {
+        std::cerr << "--> wcsph warning: the edit of " << file
+                  << " is ignored, the run goes on with the old values: " << e.what() << std::endl;
+        return false;
     }
 }
 

@@ -70,6 +70,12 @@ public:
     Scalar adjustDeltaT(Scalar dtStable) const;
     /// value += dt (snapped exactly onto a write time / endTime when dt was clipped to it).
     void advance(Scalar dt);
+    /// With runTimeModifiable yes: when the controlDict's modification time changed (looked
+    /// at once per wall second at most), re-read and check it; a valid edit replaces the
+    /// controls (endTime, writeInterval, writeControl, purgeWrite, stopAt, write format ...)
+    /// and prints one line saying what changed; an invalid one prints one error line and the
+    /// run goes on with the old values. Returns true when new controls were applied.
+    bool readIfModified();
     /// True when this step ends on a write time (or at endTime, or on a writeNow request).
     bool writeTime() const { return writeTime_; }
     /// Ask for the current state to be written at the end of this step, then stop
@@ -134,6 +140,8 @@ private:
     bool stopped_ = false;      ///< a stop condition was met: running() is false
     std::string lastWrittenName_; ///< for growing timePrecision when names would collide
     std::vector<std::string> written_; ///< folders written by this run, for purgeWrite
+    double lastModCheck_ = 0;   ///< wall clock of the last look at the controlDict's mtime
+    std::filesystem::file_time_type controlMtime_{}; ///< mtime of the controlDict read
 };
 
 } // namespace wcsph::io

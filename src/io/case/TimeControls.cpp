@@ -97,7 +97,7 @@ TimeControls::TimeControls(const Dictionary& dict) : dict_(dict) {
         throw dict.error("purgeWrite", "must be >= 0 (0 keeps every time folder), found " +
                                            std::to_string(purgeWrite_));
     }
-    dict.getOrDefault<bool>("runTimeModifiable", false); // type-checked; not monitored
+    runTimeModifiable_ = dict.getOrDefault<bool>("runTimeModifiable", false); // Time::readIfModified
     dict.getOrDefault<std::string>("application", "");
 
     // ---- time step ----

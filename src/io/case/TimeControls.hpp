@@ -55,6 +55,10 @@ public:
     TimeFormat timeFormat() const { return timeFormat_; }
     int timePrecision() const { return timePrecision_; }
     FieldWriteOptions fieldOptions(const std::string& location) const;
+    /// runTimeModifiable: Time::readIfModified re-reads the controlDict while running.
+    bool runTimeModifiable() const { return runTimeModifiable_; }
+    /// The controlDict's file name (as it was read).
+    const std::string& fileName() const { return dict_.fileName(); }
 
     /// Name of time t in timeFormat with 'precision' digits ("0" for zero).
     std::string nameOf(Scalar t, int precision) const;
@@ -80,6 +84,7 @@ private:
     int writePrecision_ = 6;
     TimeFormat timeFormat_ = TimeFormat::general;
     int timePrecision_ = 6;
+    bool runTimeModifiable_ = false;
 };
 
 namespace detail {
