@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -469,4 +472,21 @@ TEST_F(TimeTest, UnusedEntriesAreChecked) {
         Time(case_, control(basic({{"startFrom", "latestTime"}, {"startTime", "word"}})));
     });
     EXPECT_NE(e.find("startTime: expected a number, found 'word'"), std::string::npos) << e;
+}
+
+TEST_F(TimeTest, RunTimeModifiableAppliesValidEditsAndKeepsOldOnInvalid) {
+    Time t(case_, control(basic({{"runTimeModifiable", "yes"}, {"endTime", "40"}})));
+    const fs::path file = case_ / "system" / "controlDict";
+    const auto rewrite = [&](const std::string& entries, int ageSeconds) {
+        control(entries);
+        fs::last_write_time(file, fs::file_time_type::clock::now() + std::chrono::seconds(ageSeconds));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    };
+    rewrite(basic({{"runTimeModifiable", "yes"}, {"endTime", "8"}}), 5);
+    EXPECT_TRUE(t.readIfModified());
+    EXPECT_EQ(t.endTime(), 8);
+    rewrite(basic({{"runTimeModifiable", "yes"}, {"writeInterval", "-5"}}), 10);
+    EXPECT_FALSE(t.readIfModified()); // one error line, old values kept
+    EXPECT_EQ(t.endTime(), 8);
+    EXPECT_EQ(t.writeInterval(), 0.1);
 }
