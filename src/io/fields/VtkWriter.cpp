@@ -1,4 +1,5 @@
 #include "io/fields/VtkWriter.hpp"
+#include "io/format/RegularFile.hpp"
 
 #include "core/Error.hpp"
 #include "io/case/TimeFolder.hpp"
@@ -216,13 +217,19 @@ std::string vtpFileName(Label index) {
 }
 
 PvdCollection::PvdCollection(fs::path pvd) : pvd_(std::move(pvd)) {
-    std::ifstream is(pvd_);
-    if (!is) {
+    // A regular file only (a named pipe VTK/particles.pvd must not block), bounded in size.
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(pvd_, ec))) {
         return; // a new collection
     }
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    const std::string text = ss.str();
+    FileRead r = readRegularFile(pvd_, 64u << 20);
+    if (r.status == FileStatus::missing) {
+        return; // unreadable: written anew
+    }
+    if (r.status != FileStatus::ok) {
+        throw InputError(pvd_.string(), 0, "", r.problem);
+    }
+    const std::string text = std::move(r.text);
     if (text.find("type=\"Collection\"") == std::string::npos) {
         throw InputError(pvd_.string(), 0, "", "not a VTK Collection file");
     }
