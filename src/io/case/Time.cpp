@@ -189,6 +189,17 @@ void Time::checkRunLength() const {
     if (writesAtMultiples()) {
         const double writes = span / controls_.writeInterval();
         if (!(writes <= TimeControls::maxWrites)) {
+            // Named by the entry that is out of the ordinary: a writeInterval of a
+            // microsecond or more is plausible, then endTime is the one to look at.
+            const bool endTimeIsOff = controls_.writeInterval() >= 1e-6;
+            if (endTimeIsOff) {
+                throw controls_.error("endTime", "the run from " + show(startValue_) + " to " +
+                                                     show(controls_.endTime()) + " s would write about " +
+                                                     about(writes) + " time folders at writeInterval " +
+                                                     show(controls_.writeInterval()) +
+                                                     " s, more than the limit " +
+                                                     about(TimeControls::maxWrites));
+            }
             throw controls_.error("writeInterval",
                                   show(controls_.writeInterval()) + " s would write about " +
                                       about(writes) + " time folders from " + show(startValue_) +

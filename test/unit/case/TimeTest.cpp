@@ -452,6 +452,10 @@ TEST_F(TimeTest, RunLengthIsBoundedAtStartUp) {
     EXPECT_NE(e.find("writeInterval: 1e+300 time steps is more than the limit"), std::string::npos) << e;
     e = errorOf([&] { Time(case_, control(basic({{"maxCo", "1e-300"}}))); });
     EXPECT_NE(e.find("maxCo: the CFL number must be in 0.01 .. 1, found 1e-300"), std::string::npos) << e;
+    e = errorOf([&] { Time(case_, control(basic({{"endTime", "1e300"}}))); });
+    EXPECT_NE(e.find("endTime: the run from 0 to 1e+300 s would write about 1e+301 time folders "
+                     "at writeInterval 0.1 s, more than the limit 1e+05"),
+              std::string::npos) << e;
     EXPECT_NO_THROW(Time(case_, control(basic({{"writeInterval", "1e-5"}}))));
 }
 
