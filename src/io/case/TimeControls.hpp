@@ -25,6 +25,12 @@ enum class StartFrom { startTime, firstTime, latestTime };
 
 class TimeControls {
 public:
+    /// Limits of a run checked at start-up (doc/reliability.md, "Issue 13: input files and
+    /// time controls"): the time folders it may write, and the time steps it may take
+    /// (the solver checks its estimated step against maxSteps too).
+    static constexpr double maxWrites = 1e5;
+    static constexpr double maxSteps = 1e9;
+
     /// Reads and checks every key; throws InputError naming the controlDict line.
     explicit TimeControls(const Dictionary& controlDict);
 
@@ -49,6 +55,10 @@ public:
     TimeFormat timeFormat() const { return timeFormat_; }
     int timePrecision() const { return timePrecision_; }
     FieldWriteOptions fieldOptions(const std::string& location) const;
+    /// runTimeModifiable: Time::readIfModified re-reads the controlDict while running.
+    bool runTimeModifiable() const { return runTimeModifiable_; }
+    /// The controlDict's file name (as it was read).
+    const std::string& fileName() const { return dict_.fileName(); }
 
     /// Name of time t in timeFormat with 'precision' digits ("0" for zero).
     std::string nameOf(Scalar t, int precision) const;
@@ -74,6 +84,7 @@ private:
     int writePrecision_ = 6;
     TimeFormat timeFormat_ = TimeFormat::general;
     int timePrecision_ = 6;
+    bool runTimeModifiable_ = false;
 };
 
 namespace detail {
