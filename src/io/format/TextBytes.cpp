@@ -114,10 +114,16 @@ std::string printable(const std::string& text) {
         std::size_t n = 1;
         unsigned cp = 0;
         if (c >= 0x80 && (n = decodeUtf8(text, i, cp)) > 0) {
-            out += "<" + codePoint(cp) + ">";
+            // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on
+            // "<" + std::string&&.
+            out += '<';
+            out += codePoint(cp);
+            out += '>';
         } else {
             n = 1;
-            out += "<" + hex2(c) + ">";
+            out += '<';
+            out += hex2(c);
+            out += '>';
         }
         i += n;
     }
