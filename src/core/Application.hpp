@@ -13,6 +13,7 @@
 /// when the application declared it (addThreadsOption), prints the banner and calls the body
 /// inside the error ladder:
 ///   wcsph::Error (input, case, argument, divergence)  "--> wcsph FATAL ERROR:"      exit 1
+///   std::filesystem::filesystem_error (read-only case, a file for a folder)          exit 1
 ///   any other std::exception (a bug)                   "--> wcsph FATAL ERROR (internal):" 2
 /// Output on std::cout is flushed before the message, which goes to std::cerr.
 
@@ -48,9 +49,14 @@ public:
 
     /// The ladder's message block for 'message' (used by run(); public for the tests).
     static void printFatal(std::ostream& err, const std::string& message, bool internal);
+    /// 'message' as the user reads it: hidden temporaries ('.0.01.tmp-<pid>') named by their
+    /// final name ('0.01').
+    static std::string userMessage(const std::string& message);
 
 private:
     void applyThreads() const;
+    /// -case DIR that exists but is not a directory: an ArgumentError.
+    void checkCase() const;
 
     Args args_;
     bool threads_ = false;

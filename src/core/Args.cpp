@@ -94,7 +94,10 @@ TimeRange parseRange(const std::string& token) {
         throw bad();
     }
     if (r.lo > r.hi) {
-        throw Error("-time: invalid time range '" + token + "': the start is after the end");
+        std::ostringstream os;
+        os << "-time: reversed range '" << token << "' (" << r.lo << " > " << r.hi
+           << "): the start is after the end";
+        throw Error(os.str());
     }
     return r;
 }

@@ -1,38 +1,117 @@
 #include "generation/CaseGeometry.hpp"
 
+#include "core/Limits.hpp"
 #include "generation/ChannelGeometry.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 namespace wcsph::generation {
 
 using io::Dictionary;
-using io::getAtLeastOrDefault;
 using io::getGreaterThan;
-using io::getGreaterThanOrDefault;
 
 namespace {
 
 /// A number in a message (6 significant digits).
 std::string str(Scalar v) { return io::showValue(v); }
 
-/// Above this the tool refuses: a typo in dx (1e-5 for 1e-3) would otherwise fill the memory.
-constexpr double maxParticles = 5e7;
+constexpr double maxParticles = limits::maxParticles;
+
+/// A layer count (walls, buffers): 1 .. 20, default 4.
+int layers(const Dictionary& d, const std::string& key) {
+    return io::getInRangeOrDefault(d, key, limits::minLayers, limits::maxLayers, 4);
+}
+
+/// A velocity of a flow state: > 0 and at most limits::maxVelocity.
+Scalar velocity(const Dictionary& d, const std::string& key) {
+    const Scalar v = getGreaterThan(d, key, 0.0);
+    if (v > limits::maxVelocity) {
+        throw d.error(key, str(v) + " m/s is outside the range 0 .. " +
+                               str(limits::maxVelocity) + " m/s");
+    }
+    return v;
+}
 
 /// A depth must hold at least one lattice row: (0 + 0.5) dx < depth.
 void checkRows(const Dictionary& d, const std::string& key, Scalar depth, Scalar dx) {
-    if (latticeRows(depth, dx) < 1) {
+    if (!(depth > 0.5 * dx) || latticeRows(depth, dx) < 1) {
         throw d.error(key, "depth " + str(depth) + " holds no particle row at dx = " + str(dx) +
                                " (it must exceed dx/2)");
     }
 }
 
 /// The given length when it is a whole number of dx (to round-off), else nx dx.
-Scalar wholeLength(Scalar given, int nx, Scalar dx) {
-    return std::abs(nx * dx - given) <= 1e-9 * given ? given : nx * dx;
+Scalar wholeLength(Scalar given, Label nx, Scalar dx) {
+    return std::abs(static_cast<Scalar>(nx) * dx - given) <= 1e-9 * given
+               ? given
+               : static_cast<Scalar>(nx) * dx;
+}
+
+/// One term of the particle-count estimate: a count of columns or rows, and the entry
+/// (file, line, keyword) that sets it.
+struct Term {
+    const Dictionary* dict;
+    std::string key;
+    double count; ///< columns or rows, in double (no overflow)
+    bool lattice; ///< a length over dx (dx is to blame when both directions are fine)
+};
+
+/// The estimate (sum of the column terms) x (sum of the row terms), in double, refused
+/// above the particle limit naming the entry whose term dominates: dx when both directions
+/// are finely resolved (each over sqrt(limit)), else the largest term of the larger factor.
+void checkParticleCount(const std::vector<Term>& cols, const std::vector<Term>& rows,
+                        const Dictionary& dxDict, const std::string& what) {
+    double nc = 0, nr = 0;
+    for (const Term& t : cols) {
+        nc += t.count;
+    }
+    for (const Term& t : rows) {
+        nr += t.count;
+    }
+    const double estimate = nc * nr;
+    if (estimate <= maxParticles) {
+        return;
+    }
+    const auto largest = [](const std::vector<Term>& ts) {
+        const Term* m = &ts.front();
+        for (const Term& t : ts) {
+            if (t.count > m->count) {
+                m = &t;
+            }
+        }
+        return m;
+    };
+    const Term* c = largest(cols);
+    const Term* r = largest(rows);
+    const Dictionary* dict = &dxDict;
+    std::string key = "dx";
+    if (!(c->lattice && r->lattice && c->count > std::sqrt(maxParticles) &&
+          r->count > std::sqrt(maxParticles))) {
+        const Term* t = c->count >= r->count ? c : r;
+        dict = t->dict;
+        key = t->key;
+    }
+    throw dict->error(key, what + " gives about " +
+                               (std::isfinite(estimate) ? str(estimate) : "more than 1e+308") +
+                               " particles, more than the limit " + str(maxParticles) +
+                               " (check " + key + ")");
+}
+
+/// The cell grid of the solver over the box (cells of 2 h, the smallest kernel support),
+/// refused above the limit naming the entry that sets the top of the box.
+void checkCells(const Box& box, Scalar h, const Dictionary& d, const std::string& key,
+                Scalar top) {
+    const double cells =
+        limits::cellGridCells(box.max.x() - box.min.x(), box.max.y() - box.min.y(), 2 * h);
+    if (!(cells <= limits::maxCells)) {
+        throw d.error(key, str(top) + " m at h = " + str(h) + " gives a cell grid of about " +
+                               str(cells) + " cells, more than the limit " +
+                               str(limits::maxCells));
+    }
 }
 
 void parseChannel(const Dictionary& d, CaseGeometry& in) {
@@ -40,38 +119,92 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
                  "jumpPosition", "upstream", "downstream", "inflow", "outflow"});
     auto& c = in.channel;
     c.dx = getGreaterThan(d, "dx", 0.0);
-    c.nWallLayers = getAtLeastOrDefault(d, "nWallLayers", 1, 4);
+    c.nWallLayers = layers(d, "nWallLayers");
     in.lengthGiven = getGreaterThan(d, "length", 0.0);
-    const int nx = latticeColumns(in.lengthGiven, c.dx);
-    c.length = wholeLength(in.lengthGiven, nx, c.dx);
-    if (c.length != in.lengthGiven) {
-        in.warnings.push_back("length " + str(in.lengthGiven) + " is not a whole number of dx = " +
-                              str(c.dx) + ": using " + str(c.length));
-    }
 
     const Dictionary& up = d.subDict("upstream");
     up.checkKeys({"depth", "velocity"});
     c.upstream.depth = getGreaterThan(up, "depth", 0.0);
-    c.upstream.velocity = getGreaterThan(up, "velocity", 0.0);
-    checkRows(up, "depth", c.upstream.depth, c.dx);
-
-    const Scalar g = -in.g.y();
+    c.upstream.velocity = velocity(up, "velocity");
     const Dictionary down = d.subDictOrEmpty("downstream");
     down.checkKeys({"depth", "velocity"});
     in.downstreamDepthGiven = down.found("depth");
     in.downstreamVelocityGiven = down.found("velocity");
-    c.downstream.depth = in.downstreamDepthGiven
-                             ? getGreaterThan(down, "depth", 0.0)
-                             : belangerDepth(c.upstream.depth, c.upstream.velocity, g);
-    c.downstream.velocity = in.downstreamVelocityGiven
-                                ? getGreaterThan(down, "velocity", 0.0)
-                                : c.upstream.depth * c.upstream.velocity / c.downstream.depth;
+    if (in.downstreamDepthGiven) {
+        c.downstream.depth = getGreaterThan(down, "depth", 0.0);
+    }
+    if (in.downstreamVelocityGiven) {
+        c.downstream.velocity = velocity(down, "velocity");
+    }
+    const Dictionary inflow = d.subDictOrEmpty("inflow");
+    inflow.checkKeys({"layers"});
+    c.inflowLayers = layers(inflow, "layers");
+    const Dictionary outflow = d.subDictOrEmpty("outflow");
+    outflow.checkKeys({"layers"});
+    c.outflowLayers = layers(outflow, "layers");
+    if (d.found("height")) {
+        in.channelHeight = getGreaterThan(d, "height", 0.0);
+    }
+
+    // The particle count, in double, before any lattice count is converted to an integer.
+    const Scalar dx = c.dx;
+    const auto checkCount = [&](Scalar hMax, const Dictionary& depthDict,
+                                const std::string& depthKey) {
+        checkParticleCount(
+            {{&d, "length", in.lengthGiven / dx, true},
+             {&inflow, "layers", double(c.inflowLayers), false},
+             {&outflow, "layers", double(c.outflowLayers), false},
+             {&d, "nWallLayers", 2.0 * c.nWallLayers, false}},
+            {{&depthDict, depthKey, hMax / dx, true},
+             {&d, "nWallLayers", double(c.nWallLayers), false}},
+            d,
+            "dx = " + str(dx) + " over a length of " + str(in.lengthGiven) +
+                " m and a depth of " + str(hMax) + " m");
+    };
+    if (in.downstreamDepthGiven && c.downstream.depth > c.upstream.depth) {
+        checkCount(c.downstream.depth, down, "depth");
+    } else {
+        checkCount(c.upstream.depth, up, "depth");
+    }
+
+    const Scalar g = -in.g.y();
+    if (!in.downstreamDepthGiven) {
+        c.downstream.depth = belangerDepth(c.upstream.depth, c.upstream.velocity, g);
+        if (!(std::isfinite(c.downstream.depth) && c.downstream.depth > 0.5 * dx)) {
+            throw up.error("velocity",
+                           str(c.upstream.velocity) + " m/s over the depth " +
+                               str(c.upstream.depth) + " m gives a downstream (Belanger) depth "
+                               "of " + str(c.downstream.depth) + " m, which holds no particle "
+                               "row at dx = " + str(dx) + " (upstream Froude number " +
+                               str(froudeNumber(c.upstream.velocity, c.upstream.depth, g)) +
+                               "); give downstream { depth ...; }");
+        }
+        checkCount(std::max(c.upstream.depth, c.downstream.depth), up, "velocity");
+    }
+    if (!in.downstreamVelocityGiven) {
+        c.downstream.velocity = c.upstream.depth * c.upstream.velocity / c.downstream.depth;
+        if (!(std::isfinite(c.downstream.velocity) &&
+              c.downstream.velocity <= limits::maxVelocity)) {
+            throw (in.downstreamDepthGiven ? down : up)
+                .error(in.downstreamDepthGiven ? "depth" : "velocity",
+                       "the downstream velocity by continuity h1 U1 / h2 = " +
+                           str(c.downstream.velocity) + " m/s is outside the range 0 .. " +
+                           str(limits::maxVelocity) + " m/s");
+        }
+    }
+
+    const Label nx = latticeColumns(in.lengthGiven, dx);
+    c.length = wholeLength(in.lengthGiven, nx, dx);
+    if (c.length != in.lengthGiven) {
+        in.warnings.push_back("length " + str(in.lengthGiven) + " is not a whole number of dx = " +
+                              str(dx) + ": using " + str(c.length));
+    }
+    checkRows(up, "depth", c.upstream.depth, dx);
     checkRows(in.downstreamDepthGiven ? down : d, in.downstreamDepthGiven ? "depth" : "upstream",
-              c.downstream.depth, c.dx);
+              c.downstream.depth, dx);
 
     const Scalar hMax = std::max(c.upstream.depth, c.downstream.depth);
     if (d.found("height")) {
-        in.channelHeight = getGreaterThan(d, "height", 0.0);
         if (c.upstream.depth >= in.channelHeight) {
             throw up.error("depth", "upstream depth " + str(c.upstream.depth) +
                                         " must be below the channel height " +
@@ -92,21 +225,8 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
         throw d.error("jumpPosition", "must lie inside the flume (0, " + str(c.length) +
                                           "), found " + str(c.jumpPosition));
     }
-    const Dictionary inflow = d.subDictOrEmpty("inflow");
-    inflow.checkKeys({"layers"});
-    c.inflowLayers = getAtLeastOrDefault(inflow, "layers", 1, 4);
-    const Dictionary outflow = d.subDictOrEmpty("outflow");
-    outflow.checkKeys({"layers"});
-    c.outflowLayers = getAtLeastOrDefault(outflow, "layers", 1, 4);
-
-    const double estimate =
-        (nx + c.inflowLayers + c.outflowLayers + 2.0 * c.nWallLayers) *
-        (c.nWallLayers + hMax / c.dx);
-    if (estimate > maxParticles) {
-        throw d.error("dx", "dx = " + str(c.dx) + " over a length of " + str(in.lengthGiven) +
-                                " m and a depth of " + str(hMax) + " m gives about " +
-                                str(estimate) + " particles, more than the limit " +
-                                str(maxParticles) + " (check dx and length)");
+    if (d.found("height")) {
+        checkCells(channelDomain(c, in.channelHeight), in.h(), d, "height", in.channelHeight);
     }
 
     in.waveSpeed = channelWaveSpeed(c.upstream, c.downstream, g);
@@ -122,48 +242,62 @@ void parseTank(const Dictionary& d, CaseGeometry& in) {
                  "wallHeight", "column"});
     auto& t = in.tank;
     t.dx = getGreaterThan(d, "dx", 0.0);
-    t.nWallLayers = getAtLeastOrDefault(d, "nWallLayers", 1, 4);
+    const Scalar dx = t.dx;
+    t.nWallLayers = layers(d, "nWallLayers");
     in.lengthGiven = getGreaterThan(d, "length", 0.0);
-    const int nx = latticeColumns(in.lengthGiven, t.dx);
-    t.length = wholeLength(in.lengthGiven, nx, t.dx);
-    if (t.length != in.lengthGiven) {
-        in.warnings.push_back("length " + str(in.lengthGiven) + " is not a whole number of dx = " +
-                              str(t.dx) + ": using " + str(t.length));
-    }
     t.depth = getGreaterThan(d, "depth", 0.0);
-    checkRows(d, "depth", t.depth, t.dx);
+    const Dictionary* colDict = nullptr;
     if (d.isDict("column")) {
-        const Dictionary& col = d.subDict("column");
-        col.checkKeys({"length", "depth"});
+        colDict = &d.subDict("column");
+        colDict->checkKeys({"length", "depth"});
         DamColumn c;
-        c.length = getGreaterThan(col, "length", 0.0);
-        c.depth = getGreaterThan(col, "depth", 0.0);
-        if (c.length >= t.length) {
-            throw col.error("length", "the column must end inside the tank (length < " +
-                                          str(t.length) + "), found " + str(c.length));
-        }
-        checkRows(col, "depth", c.depth, t.dx);
+        c.length = getGreaterThan(*colDict, "length", 0.0);
+        c.depth = getGreaterThan(*colDict, "depth", 0.0);
         t.column = c;
     } else if (d.found("column")) {
         throw d.error("column", "expected a sub-dictionary { length ...; depth ...; }");
     }
-    const Scalar hMax = t.column ? std::max(t.depth, t.column->depth) : t.depth;
-    if (d.found("wallHeight")) {
+    const bool columnHigher = t.column && t.column->depth > t.depth;
+    const Scalar hMax = columnHigher ? t.column->depth : t.depth;
+    const bool wallGiven = d.found("wallHeight");
+    if (wallGiven) {
         t.wallHeight = getGreaterThan(d, "wallHeight", 0.0);
+    } else {
+        t.wallHeight = 1.5 * hMax; // defaultWallHeight, before the lattice rounding
+    }
+    // The particle count, in double, before any lattice count is converted to an integer.
+    checkParticleCount(
+        {{&d, "length", in.lengthGiven / dx, true},
+         {&d, "nWallLayers", 2.0 * t.nWallLayers, false}},
+        {{wallGiven ? &d : (columnHigher ? colDict : &d), wallGiven ? "wallHeight" : "depth",
+          t.wallHeight / dx, true},
+         {&d, "nWallLayers", double(t.nWallLayers), false}},
+        d,
+        "dx = " + str(dx) + " over a length of " + str(in.lengthGiven) + " m and walls " +
+            str(t.wallHeight) + " m high");
+
+    const Label nx = latticeColumns(in.lengthGiven, dx);
+    t.length = wholeLength(in.lengthGiven, nx, dx);
+    if (t.length != in.lengthGiven) {
+        in.warnings.push_back("length " + str(in.lengthGiven) + " is not a whole number of dx = " +
+                              str(dx) + ": using " + str(t.length));
+    }
+    checkRows(d, "depth", t.depth, dx);
+    if (t.column) {
+        if (t.column->length >= t.length) {
+            throw colDict->error("length", "the column must end inside the tank (length < " +
+                                               str(t.length) + "), found " +
+                                               str(t.column->length));
+        }
+        checkRows(*colDict, "depth", t.column->depth, dx);
+    }
+    if (wallGiven) {
         if (hMax >= t.wallHeight) {
             throw d.error("wallHeight", "must be above the water depth " + str(hMax) +
                                             ", found " + str(t.wallHeight));
         }
     } else {
         t.wallHeight = defaultWallHeight(t);
-    }
-    const double estimate =
-        (nx + 2.0 * t.nWallLayers) * (t.nWallLayers + t.wallHeight / t.dx);
-    if (estimate > maxParticles) {
-        throw d.error("dx", "dx = " + str(t.dx) + " over a length of " + str(in.lengthGiven) +
-                                " m and walls " + str(t.wallHeight) + " m high gives about " +
-                                str(estimate) + " particles, more than the limit " +
-                                str(maxParticles) + " (check dx and length)");
     }
     in.waveSpeed = tankWaveSpeed(t.depth, t.column, -in.g.y());
 }
@@ -172,21 +306,42 @@ void parseTank(const Dictionary& d, CaseGeometry& in) {
 
 void readCaseGeometry(const Dictionary& gen, const Dictionary& phys,
                       const Dictionary* sphSchemes, CaseGeometry& in) {
+    if (sphSchemes) {
+        in.hByDx = io::getInRangeOrDefault(*sphSchemes, "hByDx", 0.5, 4.0, 4.0 / 3.0);
+    }
 
     // constant/physicalProperties: gravity first, the geometry's hydraulics need it.
     phys.checkKeys({"rho0", "g", "nu"});
     in.rho0 = getGreaterThan(phys, "rho0", 0.0);
+    if (in.rho0 < limits::minRho0 || in.rho0 > limits::maxRho0) {
+        throw phys.error("rho0", str(in.rho0) + " kg/m3 is outside the range " +
+                                     str(limits::minRho0) + " .. " + str(limits::maxRho0) +
+                                     " kg/m3");
+    }
     in.g = phys.get<Vector2>("g");
     if (!(in.g.y() < 0) || !in.g.allFinite()) {
         throw phys.error("g", "gravity must point down the y axis (bed at y = 0), e.g. "
                               "(0 -9.81), found (" + str(in.g.x()) + " " + str(in.g.y()) + ")");
     }
+    const Scalar gNorm = std::hypot(in.g.x(), in.g.y());
+    if (!(gNorm >= limits::minGravity && gNorm <= limits::maxGravity)) {
+        throw phys.error("g", "|g| = " + str(gNorm) + " m/s2 is outside the range " +
+                                  str(limits::minGravity) + " .. " + str(limits::maxGravity) +
+                                  " m/s2");
+    }
     if (in.g.x() != 0) {
         in.warnings.push_back("g has an x component " + str(in.g.x()) +
                               ": the initial state is hydrostatic along y only");
     }
-    if (phys.found("nu") && !(phys.get<Scalar>("nu") >= 0)) {
-        throw phys.error("nu", "must not be negative");
+    if (phys.found("nu")) {
+        const Scalar nu = phys.get<Scalar>("nu");
+        if (!(nu >= 0)) {
+            throw phys.error("nu", "must not be negative");
+        }
+        if (!(nu <= limits::maxNu)) {
+            throw phys.error("nu", str(nu) + " m2/s is outside the range 0 .. " +
+                                       str(limits::maxNu) + " m2/s");
+        }
     }
 
     in.type = io::getEnum<CaseType>(gen, "type",
@@ -204,21 +359,31 @@ void readCaseGeometry(const Dictionary& gen, const Dictionary& phys,
     in.c0Given = gen.found("c0");
     if (in.c0Given) {
         in.c0 = getGreaterThan(gen, "c0", 0.0);
+        if (!(in.c0 > in.waveSpeed && in.c0 <= limits::maxC0)) {
+            throw gen.error("c0", str(in.c0) + " m/s is outside the range " +
+                                      str(in.waveSpeed) + " (the largest wave speed) .. " +
+                                      str(limits::maxC0) + " m/s");
+        }
         if (in.c0 < 10 * in.waveSpeed) {
             in.warnings.push_back("c0 = " + str(in.c0) + " is below 10 times the largest wave "
                                   "speed " + str(in.waveSpeed) + ": density errors above 1%");
         }
     } else {
-        in.soundSpeedFactor = getGreaterThanOrDefault(gen, "soundSpeedFactor", 0.0, 10.0);
+        in.soundSpeedFactor = io::getInRangeOrDefault(gen, "soundSpeedFactor",
+                                                      limits::minSoundSpeedFactor,
+                                                      limits::maxSoundSpeedFactor, 10.0);
         in.c0 = in.soundSpeedFactor * in.waveSpeed;
+        if (!(in.c0 > 0 && in.c0 <= limits::maxC0)) {
+            throw gen.error(gen.found("soundSpeedFactor") ? "soundSpeedFactor" : "type",
+                            "c0 = " + str(in.soundSpeedFactor) + " x the largest wave speed " +
+                                str(in.waveSpeed) + " m/s = " + str(in.c0) +
+                                " m/s is outside the range 0 .. " + str(limits::maxC0) +
+                                " m/s");
+        }
     }
     HydrostaticParams fluid{in.rho0, -in.g.y(), in.c0};
     in.channel.fluid = fluid;
     in.tank.fluid = fluid;
-
-    if (sphSchemes) {
-        in.hByDx = getGreaterThanOrDefault(*sphSchemes, "hByDx", 0.0, 4.0 / 3.0);
-    }
 }
 
 ChannelHydraulics channelHydraulics(const CaseGeometry& in) {

@@ -1,6 +1,7 @@
 #include "generation/ChannelGeometry.hpp"
 
 #include "core/Error.hpp"
+#include "core/Limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,10 @@ void checkCommon(Scalar dx, Scalar length, int nWallLayers, const HydrostaticPar
     require(length > 0 && std::isfinite(length), "length must be positive");
     require(length >= dx, "length must hold at least one dx");
     require(nWallLayers >= 1, "nWallLayers must be at least 1");
-    require(f.rho0 > 0 && f.g > 0 && f.c0 > 0, "rho0, g and c0 must be positive");
+    require(f.rho0 > 0 && f.g > 0 && f.c0 > 0 && std::isfinite(f.rho0) &&
+                std::isfinite(f.g) && std::isfinite(f.c0),
+            "rho0, g and c0 must be positive and finite");
+    require(nWallLayers <= limits::maxLayers, "nWallLayers above the limit");
 }
 
 /// Appends particles with the hydrostatic state of a column of depth 'depth'.
@@ -48,24 +52,29 @@ private:
     Scalar dx2_;
 };
 
-Scalar centre(int i, Scalar dx) { return (i + 0.5) * dx; }
+Scalar centre(Label i, Scalar dx) { return (static_cast<Scalar>(i) + 0.5) * dx; }
 
 /// v rounded up to a whole number of dx (the top of the cell grid).
 Scalar upToLattice(Scalar v, Scalar dx) { return std::ceil(v / dx - latticeTol) * dx; }
 
 } // namespace
 
-int latticeRows(Scalar depth, Scalar dx) {
+Label latticeRows(Scalar depth, Scalar dx) {
     if (!(depth > 0) || !(dx > 0)) {
         return 0;
     }
     // rows j with j + 0.5 < depth/dx: j < depth/dx - 0.5
     const Scalar limit = depth / dx - 0.5 - latticeTol;
-    return limit < 0 ? 0 : static_cast<int>(std::floor(limit)) + 1;
+    require(limit < limits::maxParticles,
+            "depth " + std::to_string(depth) + " over dx gives more rows than the particle limit");
+    return limit < 0 ? 0 : static_cast<Label>(std::floor(limit)) + 1;
 }
 
-int latticeColumns(Scalar length, Scalar dx) {
-    return std::max(1, static_cast<int>(std::lround(length / dx)));
+Label latticeColumns(Scalar length, Scalar dx) {
+    const Scalar n = length / dx;
+    require(n < limits::maxParticles,
+            "length over dx gives more columns than the particle limit");
+    return std::max<Label>(1, static_cast<Label>(std::llround(n)));
 }
 
 Scalar froudeNumber(Scalar velocity, Scalar depth, Scalar g) {
@@ -99,12 +108,19 @@ ParticleSet generateChannel(const ChannelSpec& s) {
     checkCommon(s.dx, s.length, s.nWallLayers, s.fluid);
     require(s.upstream.depth > 0 && s.downstream.depth > 0, "depths must be positive");
     require(s.inflowLayers >= 1 && s.outflowLayers >= 1, "buffer layers must be at least 1");
+    require(s.inflowLayers <= limits::maxLayers && s.outflowLayers <= limits::maxLayers,
+            "buffer layers above the limit");
+    require(static_cast<double>(s.length / s.dx + s.inflowLayers + s.outflowLayers +
+                                2.0 * s.nWallLayers) *
+                    (std::max(s.upstream.depth, s.downstream.depth) / s.dx + s.nWallLayers) <=
+                limits::maxParticles,
+            "more particles than the limit");
     const Scalar dx = s.dx;
-    const int nx = latticeColumns(s.length, dx);
+    const Label nx = latticeColumns(s.length, dx);
     const Scalar L = nx * dx;
     require(s.jumpPosition > 0 && s.jumpPosition < L, "jumpPosition must lie inside (0, L)");
-    const int rows1 = latticeRows(s.upstream.depth, dx);
-    const int rows2 = latticeRows(s.downstream.depth, dx);
+    const Label rows1 = latticeRows(s.upstream.depth, dx);
+    const Label rows2 = latticeRows(s.downstream.depth, dx);
     require(rows1 >= 1 && rows2 >= 1, "each depth must hold at least one row of particles");
 
     const int nIn = s.inflowLayers;
@@ -116,7 +132,7 @@ ParticleSet generateChannel(const ChannelSpec& s) {
     };
 
     ParticleSet ps;
-    const int wallCols = nx + nIn + nOut + 2 * nw;
+    const Label wallCols = nx + nIn + nOut + 2 * nw;
     const std::size_t nFluidMax =
         static_cast<std::size_t>(nx) * static_cast<std::size_t>(std::max(rows1, rows2));
     ps.reserve(static_cast<std::size_t>(wallCols) * nw + nIn * rows1 + nOut * rows2 + nFluidMax);
@@ -125,7 +141,7 @@ ParticleSet generateChannel(const ChannelSpec& s) {
     // Bed ghosts, row by row from the bed down, left to right.
     for (int k = 0; k < nw; ++k) {
         const Scalar y = -centre(k, dx);
-        for (int i = -(nIn + nw); i < nx + nOut + nw; ++i) {
+        for (Label i = -(nIn + nw); i < nx + nOut + nw; ++i) {
             const Scalar x = centre(i, dx);
             b.add(Vector2(x, y), Vector2::Zero(), depthAt(x), y, ParticleKind::wall,
                   Vector2(x, -y));
@@ -133,26 +149,26 @@ ParticleSet generateChannel(const ChannelSpec& s) {
     }
     // Inflow buffer, from the domain entrance upstream.
     const Vector2 u1(s.upstream.velocity, 0);
-    for (int i = 0; i < nIn; ++i) {
-        for (int j = 0; j < rows1; ++j) {
+    for (Label i = 0; i < nIn; ++i) {
+        for (Label j = 0; j < rows1; ++j) {
             const Scalar y = centre(j, dx);
             b.add(Vector2(-centre(i, dx), y), u1, s.upstream.depth, y, ParticleKind::inlet);
         }
     }
     // Fluid, column by column.
     const Vector2 u2(s.downstream.velocity, 0);
-    for (int i = 0; i < nx; ++i) {
+    for (Label i = 0; i < nx; ++i) {
         const Scalar x = centre(i, dx);
         const bool up = x < s.jumpPosition;
-        const int rows = up ? rows1 : rows2;
-        for (int j = 0; j < rows; ++j) {
+        const Label rows = up ? rows1 : rows2;
+        for (Label j = 0; j < rows; ++j) {
             const Scalar y = centre(j, dx);
             b.add(Vector2(x, y), up ? u1 : u2, depthAt(x), y, ParticleKind::fluid);
         }
     }
     // Outflow buffer, from the domain exit downstream.
-    for (int i = 0; i < nOut; ++i) {
-        for (int j = 0; j < rows2; ++j) {
+    for (Label i = 0; i < nOut; ++i) {
+        for (Label j = 0; j < rows2; ++j) {
             const Scalar y = centre(j, dx);
             b.add(Vector2(L + centre(i, dx), y), u2, s.downstream.depth, y, ParticleKind::outlet);
         }
@@ -163,8 +179,15 @@ ParticleSet generateChannel(const ChannelSpec& s) {
 ParticleSet generateTank(const TankSpec& s) {
     checkCommon(s.dx, s.length, s.nWallLayers, s.fluid);
     require(s.depth > 0, "depth must be positive");
+    require((s.length / s.dx + 2.0 * s.nWallLayers) *
+                    ((s.wallHeight > 0 ? s.wallHeight
+                                       : 1.5 * std::max(s.depth, s.column ? s.column->depth : 0.0)) /
+                         s.dx +
+                     s.nWallLayers) <=
+                limits::maxParticles,
+            "more particles than the limit");
     const Scalar dx = s.dx;
-    const int nx = latticeColumns(s.length, dx);
+    const Label nx = latticeColumns(s.length, dx);
     const Scalar L = nx * dx;
     if (s.column) {
         require(s.column->length > 0 && s.column->length < L,
@@ -172,7 +195,7 @@ ParticleSet generateTank(const TankSpec& s) {
         require(s.column->depth > 0, "column depth must be positive");
     }
     const Scalar wallHeight = s.wallHeight > 0 ? s.wallHeight : defaultWallHeight(s);
-    const int wallRows = latticeRows(wallHeight, dx);
+    const Label wallRows = latticeRows(wallHeight, dx);
     const int nw = s.nWallLayers;
     auto depthAt = [&](Scalar x) {
         return (s.column && x < s.column->length) ? s.column->depth : s.depth;
@@ -184,7 +207,7 @@ ParticleSet generateTank(const TankSpec& s) {
     // The mirror of a corner ghost is its image through the corner point.
     for (int k = 0; k < nw; ++k) {
         const Scalar y = -centre(k, dx);
-        for (int i = -nw; i < nx + nw; ++i) {
+        for (Label i = -nw; i < nx + nw; ++i) {
             const Scalar x = centre(i, dx);
             Scalar mx = x;
             if (i < 0) {
@@ -197,25 +220,25 @@ ParticleSet generateTank(const TankSpec& s) {
         }
     }
     // Side walls above the bed, row by row upwards: left layers, then right layers.
-    for (int j = 0; j < wallRows; ++j) {
+    for (Label j = 0; j < wallRows; ++j) {
         const Scalar y = centre(j, dx);
-        for (int i = 0; i < nw; ++i) {
+        for (Label i = 0; i < nw; ++i) {
             const Scalar a = centre(i, dx);
             b.add(Vector2(-a, y), Vector2::Zero(), depthAt(a), y, ParticleKind::wall,
                   Vector2(a, y));
         }
-        for (int i = 0; i < nw; ++i) {
+        for (Label i = 0; i < nw; ++i) {
             const Scalar a = centre(i, dx);
             b.add(Vector2(L + a, y), Vector2::Zero(), depthAt(L - a), y, ParticleKind::wall,
                   Vector2(L - a, y));
         }
     }
     // Still water (and the column), column by column.
-    for (int i = 0; i < nx; ++i) {
+    for (Label i = 0; i < nx; ++i) {
         const Scalar x = centre(i, dx);
         const Scalar d = depthAt(x);
-        const int rows = latticeRows(d, dx);
-        for (int j = 0; j < rows; ++j) {
+        const Label rows = latticeRows(d, dx);
+        for (Label j = 0; j < rows; ++j) {
             const Scalar y = centre(j, dx);
             b.add(Vector2(x, y), Vector2::Zero(), d, y, ParticleKind::fluid);
         }
@@ -225,7 +248,7 @@ ParticleSet generateTank(const TankSpec& s) {
 
 Box channelDomain(const ChannelSpec& s, Scalar top) {
     const Scalar dx = s.dx;
-    const int nx = latticeColumns(s.length, dx);
+    const Label nx = latticeColumns(s.length, dx);
     const int nw = s.nWallLayers;
     const Scalar hMax = std::max(s.upstream.depth, s.downstream.depth);
     Box box;
@@ -238,7 +261,7 @@ Box channelDomain(const ChannelSpec& s, Scalar top) {
 
 Box tankDomain(const TankSpec& s) {
     const Scalar dx = s.dx;
-    const int nx = latticeColumns(s.length, dx);
+    const Label nx = latticeColumns(s.length, dx);
     const int nw = s.nWallLayers;
     const Scalar hMax = s.column ? std::max(s.depth, s.column->depth) : s.depth;
     const Scalar wallHeight = s.wallHeight > 0 ? s.wallHeight : defaultWallHeight(s);

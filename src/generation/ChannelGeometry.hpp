@@ -32,10 +32,11 @@ namespace wcsph::generation {
 
 // ---- lattice helpers ----
 
-/// Number of lattice rows j >= 0 with (j + 0.5) dx < depth (round-off tolerant).
-int latticeRows(Scalar depth, Scalar dx);
-/// Number of whole dx in a length (nearest integer, at least 1).
-int latticeColumns(Scalar length, Scalar dx);
+/// Number of lattice rows j >= 0 with (j + 0.5) dx < depth (round-off tolerant). Computed
+/// in double; throws wcsph::Error above limits::maxParticles (no integer overflow).
+Label latticeRows(Scalar depth, Scalar dx);
+/// Number of whole dx in a length (nearest integer, at least 1); throws like latticeRows.
+Label latticeColumns(Scalar length, Scalar dx);
 
 // ---- hydraulics used by the generator's summary ----
 

@@ -4,12 +4,14 @@
 #include "core/Error.hpp"
 #include "generation/ChannelGeometry.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
+#include "io/case/Time.hpp"
 #include "io/case/TimeFolder.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <memory>
+#include <iostream>
 #include <sstream>
 
 namespace wcsph::jumpGenerate {
@@ -233,16 +235,89 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps) {
     return os.str();
 }
 
+void checkFinite(const ParticleSet& ps) {
+    const auto bad = [&](std::size_t i, const std::string& field, const std::string& v) {
+        throw Error("jumpGenerate: the generated " + field + " of particle " +
+                    std::to_string(i) + " (" + kindName(ps.kind[i]) + ") is " + v +
+                    ": the inputs are outside what the generator can represent; nothing "
+                    "was written");
+    };
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (!ps.position[i].allFinite()) {
+            bad(i, "position", vec(ps.position[i]));
+        }
+        if (!ps.velocity[i].allFinite()) {
+            bad(i, "velocity", vec(ps.velocity[i]));
+        }
+        if (!ps.mirror[i].allFinite()) {
+            bad(i, "mirror point", vec(ps.mirror[i]));
+        }
+        if (!(std::isfinite(ps.rho[i]) && ps.rho[i] > 0)) {
+            bad(i, "density", formatNumber(ps.rho[i]));
+        }
+        if (!std::isfinite(ps.p[i])) {
+            bad(i, "pressure", formatNumber(ps.p[i]));
+        }
+        if (!(std::isfinite(ps.mass[i]) && ps.mass[i] > 0)) {
+            bad(i, "mass", formatNumber(ps.mass[i]));
+        }
+    }
+}
+
+std::vector<std::string> laterTimes(const fs::path& caseDir) {
+    std::vector<std::string> out;
+    for (const auto& t : io::Time::listTimes(caseDir)) {
+        if (t.second != "0") {
+            out.push_back(t.second);
+        }
+    }
+    // failed.<time> folders of a diverged run of the old set-up
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(caseDir.empty() ? fs::path(".") : caseDir, ec)) {
+        const std::string n = e.path().filename().string();
+        if (n.rfind("failed.", 0) == 0 && e.is_directory(ec)) {
+            out.push_back(n);
+        }
+    }
+    return out;
+}
+
 void writeCase(const fs::path& caseDir, const GenerateInput& in, const ParticleSet& ps,
-               bool overwrite) {
+               bool overwrite, bool clean) {
     const fs::path zero = caseDir / "0";
     if (fs::exists(zero) && !overwrite) {
         throw Error("time folder '" + caseFile(caseDir, "0").string() +
                     "' already exists: jumpGenerate does not overwrite it; remove it or rerun "
                     "with -overwrite");
     }
+    if (clean && !overwrite) {
+        throw ArgumentError("-clean: only with -overwrite (it removes the later time folders "
+                            "of the old set-up)");
+    }
     if (!fs::is_directory(caseDir / "constant")) {
         throw Error("folder '" + caseFile(caseDir, "constant").string() + "' not found");
+    }
+    checkFinite(ps);
+    const std::vector<std::string> later = laterTimes(caseDir);
+    if (!later.empty()) {
+        std::string names;
+        for (const auto& n : later) {
+            names += (names.empty() ? "" : " ") + n;
+        }
+        if (!clean) {
+            throw Error(caseFile(caseDir, later.front()).string() + ": later time folders " +
+                        names + " of the old set-up are present: the solver would continue "
+                        "from them with the new one; remove them (or run with -overwrite "
+                        "-clean)");
+        }
+        for (const auto& n : later) {
+            std::error_code ec;
+            fs::remove_all(caseDir / n, ec);
+            if (ec) {
+                throw Error(caseFile(caseDir, n).string() + ": cannot remove: " + ec.message());
+            }
+        }
+        std::cout << "\n-clean: removed the time folders " << names << "\n";
     }
     io::TimeFolder::removeStale(caseDir);
     {

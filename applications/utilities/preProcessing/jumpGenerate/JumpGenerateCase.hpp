@@ -50,9 +50,16 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps);
 
 /// Write 0/particles and 0/uniform/time (atomically, through io::TimeFolder) and
 /// constant/particleProperties (atomically). Throws wcsph::Error if 0/ exists and
-/// !overwrite. Reads particleProperties back as a self-check.
+/// !overwrite, and if later time folders (or failed.*) of the old set-up exist, unless
+/// 'clean' (-overwrite -clean), which removes them and says which. Refuses a particle set
+/// with a non-finite value (nothing is written). Reads particleProperties back as a
+/// self-check.
 void writeCase(const std::filesystem::path& caseDir, const GenerateInput& in,
-               const ParticleSet& ps, bool overwrite);
+               const ParticleSet& ps, bool overwrite, bool clean = false);
+
+/// Throws wcsph::Error naming the first particle with a non-finite (or non-positive
+/// density or mass) value: the last guard before anything is written.
+void checkFinite(const ParticleSet& ps);
 
 /// Shortest text that reads back to the same double.
 std::string formatNumber(Scalar v);

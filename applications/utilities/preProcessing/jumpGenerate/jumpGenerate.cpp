@@ -17,14 +17,18 @@ int main(int argc, char** argv) {
     Application app(argc, argv, "jumpGenerate",
                     "Generate the initial particles (0/) of a channel or tank case from "
                     "system/jumpGenerateDict");
-    app.args().addBool("-overwrite", "replace an existing 0/ folder");
+    app.args().addBool("-overwrite", "replace an existing 0/ folder (refused while later time "
+                                     "folders of the old set-up exist)");
+    app.args().addBool("-clean", "with -overwrite: remove the later time folders and failed.* "
+                                 "folders of the old set-up (listed in the log)");
     return app.run([](const Args& args) {
         const auto casePath = args.casePath();
         std::cout << "Reading system/jumpGenerateDict and constant/physicalProperties\n\n";
         const jumpGenerate::GenerateInput in = jumpGenerate::readInput(casePath);
         const ParticleSet ps = jumpGenerate::generate(in);
         std::cout << jumpGenerate::summaryText(in, ps);
-        jumpGenerate::writeCase(casePath, in, ps, args.found("-overwrite"));
+        jumpGenerate::writeCase(casePath, in, ps, args.found("-overwrite"),
+                                 args.found("-clean"));
         std::cout << "\nWrote 0/particles ("
                   << (in.format == io::WriteFormat::binary ? "binary" : "ascii")
                   << "), 0/uniform/time and constant/particleProperties\n\nEnd\n";
