@@ -96,7 +96,7 @@ void checkParticleCount(const std::vector<Term>& cols, const std::vector<Term>& 
         key = t->key;
     }
     throw dict->error(key, what + " gives about " +
-                               (std::isfinite(estimate) ? str(estimate) : "more than 1e+308") +
+                               (std::isfinite(estimate) ? str(estimate) : std::string("1e+308 or more")) +
                                " particles, more than the limit " + str(maxParticles) +
                                " (check " + key + ")");
 }

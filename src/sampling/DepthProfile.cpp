@@ -12,6 +12,10 @@ std::vector<Scalar> probePositions(Scalar from, Scalar to, Scalar spacing) {
     if (!(spacing > 0) || !(to >= from)) {
         throw Error("probePositions: needs spacing > 0 and to >= from");
     }
+    // Counted in double first: a spacing of 1e-300 must not overflow the cast.
+    if (!((to - from) / spacing <= 1e8)) {
+        throw Error("probePositions: more than 1e8 probes");
+    }
     // Count by rounding, so that 0..1.4 by 0.002 gives 701 points despite round-off.
     const auto n = static_cast<std::size_t>(std::floor((to - from) / spacing + 1e-9)) + 1;
     std::vector<Scalar> xs(n);

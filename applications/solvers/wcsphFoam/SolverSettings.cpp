@@ -1,7 +1,14 @@
 #include "SolverSettings.hpp"
 
 #include "core/Args.hpp"
+#include "core/Limits.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
 
 #include <cmath>
 
@@ -14,6 +21,24 @@ using io::getInRangeOrDefault;
 using io::getPositive;
 using io::showValue;
 
+double finite(const io::Dictionary& d, const std::string& key) {
+    const double v = d.get<double>(key);
+    if (!std::isfinite(v)) {
+        throw d.error(key, "must be a finite number, found " + showValue(v));
+    }
+    return v;
+}
+
+/// v in [lo, hi] with the unit in the message: "1e+300 kg/m3 is outside the range 1 .. 1e+05".
+double inRange(const io::Dictionary& d, const std::string& key, double v, double lo, double hi,
+               const std::string& unit) {
+    if (!(v >= lo && v <= hi)) {
+        throw d.error(key, showValue(v) + unit + " is outside the range " + showValue(lo) +
+                               " .. " + showValue(hi) + unit);
+    }
+    return v;
+}
+
 boundaries::BufferZone readZone(const io::Dictionary& pp, const std::string& name) {
     boundaries::BufferZone z;
     if (!pp.isDict(name)) {
@@ -21,11 +46,16 @@ boundaries::BufferZone readZone(const io::Dictionary& pp, const std::string& nam
     }
     const io::Dictionary& d = pp.subDict(name);
     z.active = true;
-    z.xStart = d.get<double>("xStart");
-    z.xEnd = d.get<double>("xEnd");
+    z.xStart = finite(d, "xStart");
+    z.xEnd = finite(d, "xEnd");
     z.depth = getPositive<double>(d, "depth");
-    z.velocity = d.get<double>("velocity");
-    z.layers = d.getOrDefault<int>("layers", 4);
+    z.velocity = finite(d, "velocity");
+    if (std::abs(z.velocity) > limits::maxVelocity) {
+        throw d.error("velocity", showValue(z.velocity) + " m/s is outside the range -" +
+                                      showValue(limits::maxVelocity) + " .. " +
+                                      showValue(limits::maxVelocity) + " m/s");
+    }
+    z.layers = getInRangeOrDefault(d, "layers", limits::minLayers, limits::maxLayers, 4);
     if (!(z.xEnd > z.xStart)) {
         throw d.error("xEnd", "must be greater than xStart");
     }
@@ -54,13 +84,50 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     const double defaultHByDx =
         p.kernel == kernels::KernelType::wendlandC2 ? 2.0 : 4.0 / 3.0;
     p.h = getInRangeOrDefault(schemes, "hByDx", 0.5, 4.0, defaultHByDx) * p.dx;
-    p.eos.rho0 = getPositive<double>(physical, "rho0");
+    p.eos.rho0 = inRange(physical, "rho0", getPositive<double>(physical, "rho0"),
+                         limits::minRho0, limits::maxRho0, " kg/m3");
+    if (particles.found("rho0")) {
+        const double made = getPositive<double>(particles, "rho0");
+        if (std::abs(made - p.eos.rho0) > 1e-9 * made) {
+            throw physical.error("rho0", "rho0 " + showValue(p.eos.rho0) +
+                                             " kg/m3 differs from the rho0 " + showValue(made) +
+                                             " kg/m3 the particles were generated with "
+                                             "(constant/particleProperties); rerun "
+                                             "jumpGenerate -overwrite");
+        }
+    }
     p.g = physical.get<Vector2>("g");
+    if (!(p.g.y() < 0) || !p.g.allFinite()) {
+        throw physical.error("g", "gravity must point down the y axis (bed at y = 0), e.g. "
+                                  "(0 -9.81), found (" + showValue(p.g.x()) + " " +
+                                  showValue(p.g.y()) + ")");
+    }
+    {
+        const double gNorm = std::hypot(p.g.x(), p.g.y());
+        if (!(gNorm >= limits::minGravity && gNorm <= limits::maxGravity)) {
+            throw physical.error("g", "|g| = " + showValue(gNorm) +
+                                          " m/s2 is outside the range " +
+                                          showValue(limits::minGravity) + " .. " +
+                                          showValue(limits::maxGravity) + " m/s2");
+        }
+    }
+    if (physical.found("nu")) {
+        const double nu = physical.get<double>("nu");
+        if (!(nu >= 0)) {
+            throw physical.error("nu", "must not be negative, found " + showValue(nu));
+        }
+        inRange(physical, "nu", nu, 0.0, limits::maxNu, " m2/s");
+    }
     p.eos.c0 = getPositive<double>(particles, "c0");
+    {
+        // Below the speed of a wave one dx deep the model is not weakly compressible at all.
+        const double cMin = std::sqrt(std::abs(p.g.y()) * p.dx);
+        inRange(particles, "c0", p.eos.c0, cMin, limits::maxC0, " m/s");
+    }
 
     const io::Dictionary visc = schemes.subDictOrEmpty("viscosity");
     visc.checkKeys({"alpha"});
-    p.alpha = io::getAtLeastOrDefault(visc, "alpha", 0.0, 0.02);
+    p.alpha = getInRangeOrDefault(visc, "alpha", 0.0, limits::maxAlpha, 0.02);
     const io::Dictionary diff = schemes.subDictOrEmpty("densityDiffusion");
     diff.checkKeys({"type", "delta"});
     p.diffusion = getEnumOrDefault<sph::DensityDiffusion>(
@@ -92,15 +159,24 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
         }
         cfl = c;
     }
-    if (!(cfl > 0 && cfl <= 1)) {
-        const std::string why = "CFL number must be in (0, 1], found " + showValue(cfl) +
+    if (!(cfl >= 0.01 && cfl <= 1)) {
+        const std::string why = "CFL number must be in 0.01 .. 1, found " + showValue(cfl) +
                                 (cfl > 1 ? " (CFL above 1 is unstable)" : "");
         throw(inControl ? controlDict.error("maxCo", why) : schemes.error("cfl", why));
     }
     p.cfl = cfl;
     p.densityBand = io::getPositiveOrDefault(schemes, "densityBand", 0.1);
+    if (p.densityBand > 1) {
+        throw schemes.error("densityBand", "must be in (0, 1], found " +
+                                               showValue(p.densityBand) +
+                                               " (above 1 the density check is off)");
+    }
     p.skin = getInRangeOrDefault(schemes, "skin", 0.0, 1.0, 0.1); // a fraction of h
     p.wallCheckInterval = schemes.getOrDefault<int>("wallCheckInterval", 50);
+    if (p.wallCheckInterval < 0) {
+        throw schemes.error("wallCheckInterval", "must be >= 0 (0: off), found " +
+                                                     std::to_string(p.wallCheckInterval));
+    }
     // Storage precision of velocity, rho and p (positions are always double).
     p.singleFields = getEnumOrDefault<bool>(schemes, "fieldPrecision",
                                             {{"double", false}, {"single", true}}, false);
@@ -109,8 +185,36 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     const io::Dictionary& domain = particles.subDict("domain");
     p.lo = domain.get<Vector2>("min");
     p.hi = domain.get<Vector2>("max");
+    if (!p.lo.allFinite()) {
+        throw domain.error("min", "must be finite");
+    }
+    if (!p.hi.allFinite()) {
+        throw domain.error("max", "must be finite");
+    }
     if (!(p.hi.x() > p.lo.x() && p.hi.y() > p.lo.y())) {
         throw domain.error("max", "domain box is empty");
+    }
+    {
+        // The cell grid of the neighbour search, in double, before CellList allocates it.
+        const double support =
+            (p.kernel == kernels::KernelType::wendlandC2 ? 2.0 : 3.0) * p.h + p.skin * p.h;
+        const Vector2 size = p.hi - p.lo;
+        const double cells = limits::cellGridCells(size.x(), size.y(), support);
+        if (!(cells <= limits::maxCells)) {
+            std::ostringstream box;
+            box << "the domain box (" << showValue(p.lo.x()) << ", " << showValue(p.lo.y())
+                << ") - (" << showValue(p.hi.x()) << ", " << showValue(p.hi.y()) << ") at dx = "
+                << showValue(p.dx) << " gives a cell grid of about "
+                << (std::isfinite(cells) ? showValue(cells) : std::string("1e+308 or more"))
+                << " cells, more than the limit " << showValue(limits::maxCells);
+            // A box of a sane size (below 1e5 m): dx is to blame, else the box.
+            const double big = 1e5;
+            if (size.x() < big && size.y() < big) {
+                throw particles.error("dx", box.str() + " (check dx)");
+            }
+            const bool lo = std::abs(p.lo.x()) > big || std::abs(p.lo.y()) > big;
+            throw domain.error(lo ? "min" : "max", box.str());
+        }
     }
     // A step 1e-6 of the acoustic step is a collapse, not a slow run.
     p.minDeltaT = 1e-6 * p.cfl * p.h / p.eos.c0;
@@ -124,6 +228,96 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     o.g = std::abs(p.g.y());
     o.bedY = 0;
     return s;
+}
+
+namespace {
+
+std::string wallTime(double seconds) {
+    std::ostringstream o;
+    if (!std::isfinite(seconds) || seconds > 3.15e7 * 1e3) {
+        o << "over 1000 years";
+    } else if (seconds > 86400 * 2) {
+        o << showValue(seconds / 86400) << " days";
+    } else if (seconds > 7200) {
+        o << showValue(seconds / 3600) << " hours";
+    } else {
+        o << showValue(seconds) << " s";
+    }
+    return o.str();
+}
+
+} // namespace
+
+RunEstimate estimateRun(const io::Time& runTime, const Settings& settings,
+                        const ParticleSet& ps) {
+    const sph::SchemeParams& p = settings.scheme;
+    double uMax = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        uMax = std::max(uMax, std::hypot(ps.velocity[i].x(), ps.velocity[i].y()));
+    }
+    for (const auto* z : {&settings.open.inflow, &settings.open.outflow}) {
+        if (z->active) {
+            uMax = std::max(uMax, std::abs(z->velocity));
+        }
+    }
+    RunEstimate e;
+    // As WcsphScheme::stableDeltaT at the start: acoustic-viscous and force limits.
+    const double c = std::max(p.eos.c0, 10 * uMax);
+    const double dtForce = std::sqrt(p.h / std::max(std::abs(p.g.y()), 1e-300));
+    e.dtStable = p.cfl * std::min(dtForce, p.h / (c + uMax));
+    if (uMax > 0) {
+        e.dtStable = std::min(e.dtStable, p.skin > 0 ? p.skin * p.h / uMax : e.dtStable);
+    }
+    e.dtLimitCfl1 = std::min(dtForce, p.h / (c + uMax));
+    const double span = runTime.endTime() - runTime.value();
+    const auto& ctl = runTime.controls();
+    if (runTime.adjustTimeStep()) {
+        e.dt = std::min(e.dtStable, ctl.maxDeltaT() > 0 ? ctl.maxDeltaT() : e.dtStable);
+        e.limitedBy = ctl.maxDeltaT() > 0 && ctl.maxDeltaT() < e.dtStable ? "maxDeltaT"
+                                                                           : "endTime";
+    } else {
+        e.dt = runTime.initialDeltaT();
+        e.limitedBy = "deltaT";
+    }
+    e.steps = span / e.dt;
+    e.wallSeconds = e.steps * static_cast<double>(ps.size()) /
+                    (particleStepsPerThread * std::max(1, omp_get_max_threads()));
+    return e;
+}
+
+void checkRunLength(const io::Time& runTime, const Settings& settings, const ParticleSet& ps) {
+    const RunEstimate e = estimateRun(runTime, settings, ps);
+    const auto& ctl = runTime.controls();
+    if (!runTime.adjustTimeStep() && e.dt > e.dtLimitCfl1) {
+        throw ctl.error("deltaT", "a fixed deltaT of " + showValue(e.dt) +
+                                      " s is above the stable step " +
+                                      showValue(e.dtLimitCfl1) +
+                                      " s (CFL 1: h / (c0 + max speed), sqrt(h / |g|)); use "
+                                      "adjustTimeStep yes or a deltaT below " +
+                                      showValue(settings.scheme.cfl * e.dtLimitCfl1) + " s");
+    }
+    std::ostringstream what;
+    what << "the run from " << showValue(runTime.value()) << " to endTime "
+         << showValue(runTime.endTime()) << " s at deltaT about " << showValue(e.dt)
+         << " s needs about " << showValue(e.steps) << " time steps";
+    if (!(e.steps <= limits::maxSteps)) {
+        const std::string key = e.limitedBy;
+        std::string why = what.str() + ", more than the limit " + showValue(limits::maxSteps) +
+                          " (about " + wallTime(e.wallSeconds) + " of wall time at " +
+                          showValue(particleStepsPerThread) + " particle-steps/s per thread)";
+        if (key == "maxDeltaT") {
+            why = "maxDeltaT " + showValue(ctl.maxDeltaT()) + " s: " + why;
+        } else if (key == "deltaT") {
+            why = "a fixed deltaT of " + showValue(e.dt) + " s: " + why;
+        }
+        throw ctl.error(key, why + "; the run is not started");
+    }
+    if (e.steps > limits::warnSteps) {
+        std::cout << "\n--> wcsph Warning : " << what.str() << ", about "
+                  << wallTime(e.wallSeconds) << " of wall time at "
+                  << showValue(particleStepsPerThread) << " particle-steps/s per thread\n"
+                  << std::endl;
+    }
 }
 
 } // namespace wcsph::solver

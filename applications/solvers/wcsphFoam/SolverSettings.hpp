@@ -9,6 +9,7 @@
 #include "sph/schemes/WcsphScheme.hpp"
 
 #include <filesystem>
+#include <string>
 
 namespace wcsph::solver {
 
@@ -20,6 +21,29 @@ struct Settings {
 
 /// Reads system/sphSchemes, constant/physicalProperties, constant/particleProperties (written
 /// by jumpGenerate) and the CFL from the controlDict (maxCo) or sphSchemes (cfl).
+/// Every physical input is range-checked (core/Limits.hpp) and the cell grid is counted in
+/// double and refused (file, keyword) before the scheme builds it.
 Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary& controlDict);
+
+/// The nominal throughput of the wall-time estimate (doc/performance.md: 1.3e6 measured on
+/// one core of the development machine).
+inline constexpr double particleStepsPerThread = 1e6;
+
+/// The length of a run, estimated at start-up from the start state as the scheme would step.
+struct RunEstimate {
+    double dtStable = 0;    ///< cfl * min(h / (c + max speed), sqrt(h / |g|))
+    double dtLimitCfl1 = 0; ///< the same at CFL 1 (a fixed deltaT above it is unstable)
+    double dt = 0;          ///< the step the run takes: dtStable, maxDeltaT or the fixed deltaT
+    double steps = 0;       ///< (endTime - start) / dt
+    double wallSeconds = 0; ///< at particleStepsPerThread x threads
+    std::string limitedBy;  ///< the controlDict keyword to blame: endTime, maxDeltaT, deltaT
+};
+RunEstimate estimateRun(const io::Time& runTime, const Settings& settings,
+                        const ParticleSet& ps);
+
+/// Refuse (InputError at the controlDict keyword, nothing written) a run needing more than
+/// limits::maxSteps steps, and a fixed deltaT above the stable step; warn above
+/// limits::warnSteps with the estimated wall time.
+void checkRunLength(const io::Time& runTime, const Settings& settings, const ParticleSet& ps);
 
 } // namespace wcsph::solver

@@ -7,6 +7,7 @@
 #include "StartState.hpp"
 
 #include "core/Application.hpp"
+#include "core/CaseLock.hpp"
 #include "io/case/TimeFolder.hpp"
 #include "io/dictionary/Dictionary.hpp"
 
@@ -26,11 +27,14 @@ extern "C" void onSignal(int sig) { stopSignal.store(sig); }
 int solve(const Args& args) {
     std::cout << "Create time\n" << std::endl;
     const auto casePath = args.casePath();
+    // One solver per case: a second one refuses (the lock goes with the process).
+    const CaseLock lock(casePath, "wcsphFoam");
     const auto controlDict = io::Dictionary::read(caseFile(casePath, "system/controlDict"));
     io::Time runTime(casePath, controlDict, args.found("-latestTime"));
     io::TimeFolder::removeStale(casePath);
     const solver::Settings settings = solver::readSettings(casePath, controlDict);
-    ParticleSet ps = solver::readStartParticles(runTime);
+    ParticleSet ps = solver::readStartParticles(runTime, settings);
+    solver::checkRunLength(runTime, settings, ps);
     boundaries::OpenBoundaries open(settings.open);
     solver::readBufferState(runTime, ps, open);
     solver::SolverOutput output(runTime, ps, open, settings);

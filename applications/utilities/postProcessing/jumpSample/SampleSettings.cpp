@@ -1,5 +1,7 @@
 #include "SampleSettings.hpp"
 
+#include "core/Limits.hpp"
+
 #include "core/Args.hpp"
 #include "core/Error.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
@@ -156,7 +158,36 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
     if (!(s.profileTo > s.profileFrom)) {
         throw profile.error("to", "must be greater than from");
     }
+    if (!std::isfinite(s.profileFrom) || !std::isfinite(s.profileTo)) {
+        throw profile.error(std::isfinite(s.profileFrom) ? "to" : "from",
+                            "must be a finite number");
+    }
     s.profileSpacing = getPositiveOrDefault<Scalar>(profile, "spacing", s.dx);
+    {
+        // The probe count in double, before the probes are allocated.
+        const double span = s.profileTo - s.profileFrom;
+        const double probes = span / s.profileSpacing + 1;
+        if (!(probes <= limits::maxProbes)) {
+            throw profile.error("spacing", showValue(s.profileSpacing) + " over " +
+                                               showValue(span) + " m gives about " +
+                                               showValue(probes) +
+                                               " probes, more than the limit " +
+                                               showValue(limits::maxProbes));
+        }
+        if (s.profileSpacing < s.dx / 100) {
+            throw profile.error("spacing", showValue(s.profileSpacing) +
+                                               " is below dx/100 = " + showValue(s.dx / 100) +
+                                               " (the surface is resolved to dx = " +
+                                               showValue(s.dx) + ")");
+        }
+        if (s.profileSpacing > span) {
+            throw profile.error("spacing", showValue(s.profileSpacing) +
+                                               " is longer than the profile from " +
+                                               showValue(s.profileFrom) + " to " +
+                                               showValue(s.profileTo) + " (" + showValue(span) +
+                                               " m): no profile to sample");
+        }
+    }
     s.surface.dx = s.dx;
     s.surface.bedY = 0;
     s.surface.yMax = s.yMax;

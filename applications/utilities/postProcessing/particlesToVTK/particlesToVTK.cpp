@@ -12,7 +12,11 @@
 #include "io/fields/ParticleFields.hpp"
 #include "io/fields/VtkWriter.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -79,6 +83,21 @@ int convert(const Args& args) {
         }
     }
     const fs::path vtkDir = caseDir / "VTK";
+    const std::string vtkName = caseFile(caseDir, "VTK").string();
+    {
+        // Before anything is written: VTK/ must be a folder (or absent) in a writable case.
+        std::error_code ec;
+        const auto st = fs::symlink_status(vtkDir, ec);
+        if (st.type() != fs::file_type::not_found && !fs::is_directory(fs::status(vtkDir, ec))) {
+            throw Error(vtkName + ": exists and is not a directory; move it away to convert");
+        }
+        const fs::path where = fs::is_directory(vtkDir) ? vtkDir : caseDir;
+        if (::access(where.c_str(), W_OK | X_OK) != 0) {
+            throw Error("cannot write " + vtkName + "/: " + std::strerror(errno) +
+                        (where == caseDir ? " (the case folder is read-only)"
+                                          : " (the VTK folder is read-only)"));
+        }
+    }
     io::PvdCollection pvd(vtkDir / "particles.pvd");
 
     std::size_t written = 0;
@@ -92,7 +111,11 @@ int convert(const Args& args) {
             continue;
         }
         const ParticleSet ps = io::readParticles(particles);
-        fs::create_directories(vtkDir); // only now: a case with bad input gets nothing
+        std::error_code mk;
+        fs::create_directories(vtkDir, mk); // only now: a case with bad input gets nothing
+        if (mk) {
+            throw Error("cannot write " + vtkName + "/: " + mk.message());
+        }
         const std::string file = io::vtpFileName(it->index);
         io::writeVtp(vtkDir / file, ps, it->value);
         pvd.add(it->value, file);
