@@ -2,11 +2,16 @@
 /// application; argument errors get the FATAL banner; -threads is checked before the body.
 
 #include "core/Application.hpp"
+#include "core/CaseLock.hpp"
 #include "core/Error.hpp"
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 #include <string>
 #include <vector>
 
@@ -152,4 +157,74 @@ TEST(CasePath, AsTheUserGaveIt) {
 TEST(TimeRanges, ReversedRangeIsAnError) {
     EXPECT_THROW(Args::checkTimeRanges("1:0.5"), Error);
     EXPECT_NO_THROW(Args::checkTimeRanges("0.5:0.5"));
+}
+
+// ---- issue 13 ----
+
+TEST(Application, ThreadsAreBounded) {
+    const Outcome o = runApp({"-threads", "1000000000"}, succeed, true);
+    EXPECT_EQ(o.rc, 1);
+    EXPECT_NE(o.err.find("-threads: 1000000000 is more than the limit 1024"), std::string::npos)
+        << o.err;
+    EXPECT_EQ(runApp({"-threads", "1024"}, succeed, true).rc, 0);
+}
+
+TEST(Application, CaseThatIsAFileIsAnArgumentError) {
+    const Outcome o = runApp({"-case", "/etc/hostname"}, succeed);
+    EXPECT_EQ(o.rc, 1);
+    EXPECT_FALSE(o.ran);
+    EXPECT_NE(o.err.find("-case: '/etc/hostname' is not a directory"), std::string::npos)
+        << o.err;
+}
+
+TEST(Application, FilesystemErrorsExitOne) {
+    const Outcome o = runApp({}, [](const Args&) -> int {
+        throw std::filesystem::filesystem_error(
+            "create", "VTK", std::make_error_code(std::errc::permission_denied));
+    });
+    EXPECT_EQ(o.rc, 1);
+    EXPECT_EQ(o.err.find("internal"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("VTK: Permission denied (is the case folder read-only?)"),
+              std::string::npos)
+        << o.err;
+}
+
+TEST(Application, TemporaryNamesAreHidden) {
+    EXPECT_EQ(Application::userMessage("./.0.01.tmp-1234: cannot create directory"),
+              "./0.01: cannot create directory");
+    EXPECT_EQ(Application::userMessage("case/.0.tmp-7: x; .time.old-99 y"), "case/0: x; time y");
+    EXPECT_EQ(Application::userMessage("plain 0.01 text"), "plain 0.01 text");
+}
+
+TEST(TimeRanges, ReversedRangeIsNamed) {
+    try {
+        Args::checkTimeRanges("1:0");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("-time: reversed range '1:0' (1 > 0)"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(CaseLock, SecondLockOnTheCaseIsRefusedAndReleased) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("caseLockTest-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    {
+        const CaseLock first(dir, "wcsphFoam");
+        try {
+            const CaseLock second(dir, "wcsphFoam");
+            ADD_FAILURE() << "second lock taken";
+        } catch (const Error& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find("another wcsphFoam (pid " + std::to_string(::getpid()) +
+                             ") is already running on this case"),
+                      std::string::npos)
+                << m;
+        }
+        EXPECT_TRUE(fs::is_empty(dir)) << "the lock writes nothing into the case";
+    }
+    EXPECT_NO_THROW(CaseLock again(dir, "wcsphFoam")); // released with the first
+    fs::remove_all(dir);
 }

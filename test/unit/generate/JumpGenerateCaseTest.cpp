@@ -4,12 +4,14 @@
 #include "JumpGenerateCase.hpp"
 
 #include "core/Error.hpp"
+#include "generation/ChannelGeometry.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include <unistd.h>
@@ -220,5 +222,141 @@ TEST(JumpGenerateCase, writesAndRefusesToOverwrite) {
     const Dictionary t = Dictionary::read(dir / "0" / "uniform" / "time");
     EXPECT_DOUBLE_EQ(t.get<double>("value"), 0);
     EXPECT_GT(t.get<double>("deltaT"), 0);
+    // Later time folders of the old set-up: -overwrite refuses naming them, -clean removes.
+    fs::copy(dir / "0", dir / "0.01", fs::copy_options::recursive);
+    fs::create_directories(dir / "failed.0.02");
+    try {
+        writeCase(dir, in, ps, true);
+        ADD_FAILURE() << "-overwrite ignored the later time folders";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("later time folders 0.01 failed.0.02 of the old "
+                                             "set-up are present"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(fs::exists(dir / "0.01"));
+    EXPECT_THROW(writeCase(dir, in, ps, false, true), Error); // -clean needs -overwrite
+    testing::internal::CaptureStdout();
+    EXPECT_NO_THROW(writeCase(dir, in, ps, true, true));
+    const std::string out = testing::internal::GetCapturedStdout();
+    EXPECT_NE(out.find("removed the time folders 0.01 failed.0.02"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir / "0.01"));
+    EXPECT_FALSE(fs::exists(dir / "failed.0.02"));
+    EXPECT_TRUE(fs::exists(dir / "0" / "particles" / "positions"));
     fs::remove_all(dir);
+}
+
+// ---- issue 13: counts in double, layer and physical ranges ----
+
+namespace {
+const char* smallTank = R"(
+type tank;
+dx 0.01;
+length 0.1;
+depth 0.05;
+)";
+} // namespace
+
+TEST(JumpGenerateLimits, countsAreCheckedBeforeAnyIntegerConversion) {
+    // 3e9 columns overflow an int: refused naming the length, not built as a 1 cm tank.
+    const std::string longTank = replaced(smallTank, "length 0.1;", "length 3e7;");
+    EXPECT_NE(errorOf(longTank).find("system/jumpGenerateDict:4: length: "), std::string::npos)
+        << errorOf(longTank);
+    EXPECT_NE(errorOf(longTank).find("more than the limit 5e+07 (check length)"),
+              std::string::npos);
+    // A depth of 1e300: the depth, not "holds no particle row".
+    const std::string deep = replaced(smallTank, "depth 0.05;", "depth 1e300;");
+    EXPECT_NE(errorOf(deep).find(":5: depth: "), std::string::npos) << errorOf(deep);
+    // A tiny dx: dx, however small (a denormal included), with a finite text.
+    for (const char* dx : {"1e-7", "1e-300", "4.9e-324"}) {
+        const std::string tiny = replaced(smallTank, "dx 0.01;", std::string("dx ") + dx + ";");
+        EXPECT_NE(errorOf(tiny).find(":3: dx: "), std::string::npos) << errorOf(tiny);
+        EXPECT_NE(errorOf(tiny).find("(check dx)"), std::string::npos) << errorOf(tiny);
+    }
+    // A wall height of 1e300 names wallHeight.
+    const std::string tall = std::string(smallTank) + "wallHeight 1e300;\n";
+    EXPECT_NE(errorOf(tall).find("wallHeight: "), std::string::npos) << errorOf(tall);
+    // A 1e12 m channel names its length (the jumpPosition check comes after).
+    const std::string longChannel = replaced(fullJump, "length 1.4;", "length 1e12;");
+    EXPECT_NE(errorOf(longChannel).find("length: "), std::string::npos) << errorOf(longChannel);
+    // The channel height is checked against the cell grid.
+    const std::string high = replaced(fullJump, "height 0.05;", "height 1e300;");
+    EXPECT_NE(errorOf(high).find("height: 1e+300 m"), std::string::npos) << errorOf(high);
+    EXPECT_NE(errorOf(high).find("cells, more than the limit 4e+08"), std::string::npos);
+}
+
+TEST(JumpGenerateLimits, layerCountsHaveARange) {
+    for (const char* n : {"0", "21", "1000000", "2000000000"}) {
+        const std::string g = std::string(smallTank) + "nWallLayers " + n + ";\n";
+        EXPECT_NE(errorOf(g).find("nWallLayers: must be between 1 and 20"), std::string::npos)
+            << errorOf(g);
+        const std::string c = std::string(fullJump) + "inflow { layers " + n + "; }\n";
+        EXPECT_NE(errorOf(c).find("layers: must be between 1 and 20"), std::string::npos)
+            << errorOf(c);
+    }
+    EXPECT_EQ(errorOf(std::string(smallTank) + "nWallLayers 20;\n"), "");
+}
+
+TEST(JumpGenerateLimits, physicalRanges) {
+    EXPECT_NE(errorOf(smallTank, "rho0 1e300;\ng (0 -9.81);\n")
+                  .find("rho0: 1e+300 kg/m3 is outside the range 1 .. 100000 kg/m3"),
+              std::string::npos);
+    EXPECT_NE(errorOf(smallTank, "rho0 1e-300;\ng (0 -9.81);\n").find("rho0: "),
+              std::string::npos);
+    for (const char* g : {"(0 -1e300)", "(0 -1e-300)"}) {
+        const std::string phys = std::string("rho0 1000;\ng ") + g + ";\n";
+        EXPECT_NE(errorOf(smallTank, phys).find("m/s2 is outside the range 0.01 .. 1000 m/s2"),
+                  std::string::npos)
+            << errorOf(smallTank, phys);
+    }
+    EXPECT_NE(errorOf(smallTank, "rho0 1000;\ng (0 -9.81);\nnu 1e300;\n")
+                  .find("nu: 1e+300 m2/s is outside the range 0 .. 1 m2/s"),
+              std::string::npos);
+    for (const char* f : {"1e300", "1e-300", "0.5"}) {
+        const std::string g = std::string(smallTank) + "soundSpeedFactor " + f + ";\n";
+        EXPECT_NE(errorOf(g).find("soundSpeedFactor: must be between 1 and 100"),
+                  std::string::npos)
+            << errorOf(g);
+    }
+    for (const char* c : {"1e300", "1e-300", "0.5"}) {
+        const std::string g = std::string(smallTank) + "c0 " + c + ";\n";
+        EXPECT_NE(errorOf(g).find("c0: "), std::string::npos) << errorOf(g);
+        EXPECT_NE(errorOf(g).find("is outside the range"), std::string::npos) << errorOf(g);
+    }
+    // Velocities: above 200 m/s refused; a tiny upstream velocity names the velocity, not
+    // the derived depth.
+    const std::string fast = replaced(fullJump, "velocity 0.589;", "velocity 1e300;");
+    EXPECT_NE(errorOf(fast).find("velocity: 1e+300 m/s is outside the range 0 .. 200 m/s"),
+              std::string::npos)
+        << errorOf(fast);
+    const std::string slow = replaced(fullJump, "velocity 0.589;", "velocity 1e-300;");
+    EXPECT_NE(errorOf(slow).find("velocity: 1e-300 m/s over the depth"), std::string::npos)
+        << errorOf(slow);
+    const std::string down = replaced(fullJump, "velocity 0.268;", "velocity 1e300;");
+    EXPECT_NE(errorOf(down).find("velocity: 1e+300 m/s is outside"), std::string::npos);
+    // Laboratory to prototype scale is accepted.
+    EXPECT_EQ(errorOf(replaced(replaced(replaced(smallTank, "length 0.1;", "length 1000;"),
+                                        "dx 0.01;", "dx 1;"),
+                               "depth 0.05;", "depth 5;"),
+                      "rho0 13600;\ng (0 -1.62);\nnu 0.01;\n"),
+              "");
+}
+
+TEST(JumpGenerateLimits, nonFiniteStateIsNeverWritten) {
+    ParticleSet ps = generate(parse(smallTank));
+    EXPECT_NO_THROW(checkFinite(ps));
+    ps.rho[3] = std::numeric_limits<double>::infinity();
+    try {
+        checkFinite(ps);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("density of particle 3"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(JumpGenerateLimits, latticeCountsRefuseBeyondTheLimit) {
+    EXPECT_THROW(generation::latticeColumns(3e7, 0.01), Error);
+    EXPECT_THROW(generation::latticeRows(1e300, 0.01), Error);
+    EXPECT_EQ(generation::latticeColumns(1e4, 0.01), 1000000);
 }

@@ -358,3 +358,20 @@ TEST(JumpSampleRun, plotsWithGnuplot) {
     }
     EXPECT_FALSE(fs::exists(out / "surfaceProfile.png.tmp"));
 }
+
+TEST(JumpSampleSettings, probeCountIsBounded) {
+    for (const char* sp : {"1e-9", "1e-300"}) {
+        const std::string e =
+            errorOf(std::string("profile { spacing ") + sp + "; }", channelProps);
+        EXPECT_NE(e.find("spacing: " + std::string(sp == std::string("1e-9") ? "1e-09" : sp)),
+                  std::string::npos)
+            << e;
+        EXPECT_NE(e.find("probes, more than the limit 1e+06"), std::string::npos) << e;
+    }
+    EXPECT_NE(errorOf("profile { spacing 1e300; }", channelProps).find("is longer than the profile"),
+              std::string::npos);
+    EXPECT_NE(errorOf("profile { spacing 1e-5; }", channelProps).find("is below dx/100"),
+              std::string::npos)
+        << errorOf("profile { spacing 1e-5; }", channelProps);
+    EXPECT_THROW(sampling::probePositions(0, 1, 1e-300), Error);
+}
