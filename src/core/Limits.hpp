@@ -26,6 +26,10 @@ inline constexpr double maxGravity = 1000;
 inline constexpr double maxNu = 1;
 /// Numerical sound speed [m/s] and the factor over the largest wave speed.
 inline constexpr double maxC0 = 1e5;
+inline constexpr double minC0 = 0.01;
+/// sphSchemes densityBand: a relative band; above 1 it admits rho = 0 (the divergence tests
+/// use 5 to reach a wall crossing with the density check nearly off).
+inline constexpr double maxDensityBand = 10;
 inline constexpr double minSoundSpeedFactor = 1;
 inline constexpr double maxSoundSpeedFactor = 100;
 /// Flow velocities of the generated states and of the start state [m/s].

@@ -120,9 +120,9 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     }
     p.eos.c0 = getPositive<double>(particles, "c0");
     {
-        // Below the speed of a wave one dx deep the model is not weakly compressible at all.
-        const double cMin = std::sqrt(std::abs(p.g.y()) * p.dx);
-        inRange(particles, "c0", p.eos.c0, cMin, limits::maxC0, " m/s");
+        // A c0 far too small is a (diagnosed) divergence, not an input error; a c0 below
+        // limits::minC0 cannot be a sound speed at all.
+        inRange(particles, "c0", p.eos.c0, limits::minC0, limits::maxC0, " m/s");
     }
 
     const io::Dictionary visc = schemes.subDictOrEmpty("viscosity");
@@ -166,10 +166,12 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     }
     p.cfl = cfl;
     p.densityBand = io::getPositiveOrDefault(schemes, "densityBand", 0.1);
-    if (p.densityBand > 1) {
-        throw schemes.error("densityBand", "must be in (0, 1], found " +
-                                               showValue(p.densityBand) +
-                                               " (above 1 the density check is off)");
+    if (p.densityBand > limits::maxDensityBand) {
+        throw schemes.error("densityBand", "must be in (0, " +
+                                               showValue(limits::maxDensityBand) +
+                                               "], found " + showValue(p.densityBand) +
+                                               " (a band that wide switches the density "
+                                               "divergence check off)");
     }
     p.skin = getInRangeOrDefault(schemes, "skin", 0.0, 1.0, 0.1); // a fraction of h
     p.wallCheckInterval = schemes.getOrDefault<int>("wallCheckInterval", 50);

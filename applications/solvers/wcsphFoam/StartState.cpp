@@ -60,7 +60,14 @@ void checkStartValues(const fs::path& particlesDir, const ParticleSet& ps,
             fail(i, "mass", "mass " + num(ps.mass[i]) + " must be positive");
         }
         const double rho = ps.rho[i];
-        if (!(std::isfinite(rho) && rho > 0)) {
+        const bool wall = ps.kind[i] == ParticleKind::wall;
+        // Wall ghosts get their density and pressure from their mirror points before the
+        // first step (a written state holds negative ghost densities where the
+        // extrapolated pressure is negative): finite is all they need.
+        if (wall && !std::isfinite(rho)) {
+            fail(i, "rho", "density " + num(rho) + " is not a finite number");
+        }
+        if (!wall && !(std::isfinite(rho) && rho > 0)) {
             fail(i, "rho", "density " + num(rho) +
                                (fluid ? " is outside rho0 (1 +/- " + num(band) + ") = " +
                                             num(rho0 * (1 - band)) + " .. " +
