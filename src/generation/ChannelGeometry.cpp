@@ -66,7 +66,7 @@ Label latticeRows(Scalar depth, Scalar dx) {
     // rows j with j + 0.5 < depth/dx: j < depth/dx - 0.5
     const Scalar limit = depth / dx - 0.5 - latticeTol;
     require(limit < limits::maxParticles,
-            "depth " + std::to_string(depth) + " over dx gives more rows than the particle limit");
+            "depth over dx gives more rows than the particle limit");
     return limit < 0 ? 0 : static_cast<Label>(std::floor(limit)) + 1;
 }
 

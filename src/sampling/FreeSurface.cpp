@@ -1,5 +1,7 @@
 #include "sampling/FreeSurface.hpp"
 
+#include "core/Error.hpp"
+
 #include "sph/kernels/Kernels.hpp"
 
 #include <algorithm>
@@ -23,6 +25,9 @@ public:
         }
         if (lo_ > hi) {
             return;
+        }
+        if (!((hi - lo_) / width_ < 1e8)) {
+            throw Error("FreeSurface: more than 1e8 columns of width " + std::to_string(width_));
         }
         n_ = static_cast<int>((hi - lo_) / width_) + 1;
         start_.assign(n_ + 1, 0);

@@ -224,6 +224,24 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     boundaries::OpenBoundaryParams& o = s.open;
     o.inflow = readZone(particles, "inflow");
     o.outflow = readZone(particles, "outflow");
+    for (const char* name : {"inflow", "outflow"}) {
+        const boundaries::BufferZone& z = name == std::string("inflow") ? o.inflow : o.outflow;
+        if (!z.active) {
+            continue;
+        }
+        const io::Dictionary& d = particles.subDict(name);
+        if (!(z.depth < p.hi.y())) {
+            throw d.error("depth", "buffer depth " + showValue(z.depth) +
+                                       " m is above the top of the domain box " +
+                                       showValue(p.hi.y()) + " m");
+        }
+        if (!(z.xStart >= p.lo.x() && z.xEnd <= p.hi.x())) {
+            throw d.error(z.xStart >= p.lo.x() ? "xEnd" : "xStart",
+                          "the buffer zone " + showValue(z.xStart) + " .. " +
+                              showValue(z.xEnd) + " lies outside the domain box " +
+                              showValue(p.lo.x()) + " .. " + showValue(p.hi.x()));
+        }
+    }
     o.dx = p.dx;
     o.rho0 = p.eos.rho0;
     o.c0 = p.eos.c0;

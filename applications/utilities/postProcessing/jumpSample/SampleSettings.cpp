@@ -123,6 +123,12 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         throw props.error("g", "gravity must not be zero");
     }
     s.length = getPositive<Scalar>(props, "length");
+    if (!(s.length / s.dx <= 1e7)) {
+        throw props.error("dx", "dx = " + showValue(s.dx) + " over the length " +
+                                    showValue(s.length) + " m gives " +
+                                    showValue(s.length / s.dx) +
+                                    " surface columns, more than the limit 1e+07");
+    }
     s.yMax = props.found("domain") ? props.subDict("domain").get<Vector2>("max").y() : 1.0;
     if (props.found("particles")) {
         const Dictionary& c = props.subDict("particles");
@@ -225,7 +231,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         plots.checkKeys({"enabled", "fields", "profiles"});
         s.plots.enabled = plots.getOrDefault<bool>("enabled", true);
         s.plots.fieldTimes = plots.getOrDefault<std::vector<Scalar>>("fields", {});
-        s.plots.profiles = getAtLeastOrDefault(plots, "profiles", 1, 3);
+        s.plots.profiles = io::getInRangeOrDefault(plots, "profiles", 1, 100, 3);
     }
 
     // ---- the report's own settings: only the block of the chosen report is allowed ----
