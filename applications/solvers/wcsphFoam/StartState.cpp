@@ -41,7 +41,7 @@ std::string num(double v) {
 /// kind, the value and the range, before anything runs or is written.
 void checkStartValues(const fs::path& particlesDir, const ParticleSet& ps,
                       const Settings& settings, const Vector2& lo, const Vector2& hi) {
-    const sph::SchemeParams& p = settings.scheme;
+    const solvers::SchemeParams& p = settings.scheme;
     const double rho0 = p.eos.rho0;
     const double band = p.densityBand;
     const double c0 = p.eos.c0;

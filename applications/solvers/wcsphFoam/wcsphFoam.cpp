@@ -40,11 +40,12 @@ int solve(const Args& args) {
     solver::SolverOutput output(runTime, ps, open, settings);
     output.printSetup();
 
-    sph::WcsphScheme scheme(settings.scheme, ps, &open);
+    solvers::WcsphScheme scheme(settings.scheme, ps, &open);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     output.startLoop();
     while (runTime.running()) {
+        runTime.readIfModified(); // runTimeModifiable yes: controlDict edits apply
         if (const int sig = stopSignal.exchange(0)) {
             output.printSignal(sig);
             runTime.requestWriteNow();

@@ -224,6 +224,7 @@ TEST(JumpGenerateCase, writesAndRefusesToOverwrite) {
     EXPECT_GT(t.get<double>("deltaT"), 0);
     // Later time folders of the old set-up: -overwrite refuses naming them, -clean removes.
     fs::copy(dir / "0", dir / "0.01", fs::copy_options::recursive);
+    fs::remove_all(dir / "0.01" / "uniform"); // its uniform/time would say 0
     fs::create_directories(dir / "failed.0.02");
     try {
         writeCase(dir, in, ps, true);

@@ -4,7 +4,7 @@
 /// Reads system/jumpGenerateDict and constant/physicalProperties (and hByDx from
 /// system/sphSchemes, writeFormat/writePrecision/deltaT from system/controlDict when present);
 /// writes 0/particles/, 0/uniform/time and constant/particleProperties, like blockMesh writes
-/// constant/polyMesh. Geometry conventions: boundaries/ChannelGeometry.hpp, doc/jumpGenerate.md.
+/// constant/polyMesh. Geometry conventions: generation/ChannelGeometry.hpp, doc/jumpGenerate.md.
 
 #include "JumpGenerateCase.hpp"
 
