@@ -1,5 +1,7 @@
 #include "SampleSettings.hpp"
 
+#include "core/Limits.hpp"
+
 #include "core/Args.hpp"
 #include "core/Error.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
@@ -121,6 +123,12 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         throw props.error("g", "gravity must not be zero");
     }
     s.length = getPositive<Scalar>(props, "length");
+    if (!(s.length / s.dx <= 1e7)) {
+        throw props.error("dx", "dx = " + showValue(s.dx) + " over the length " +
+                                    showValue(s.length) + " m gives " +
+                                    showValue(s.length / s.dx) +
+                                    " surface columns, more than the limit 1e+07");
+    }
     s.yMax = props.found("domain") ? props.subDict("domain").get<Vector2>("max").y() : 1.0;
     if (props.found("particles")) {
         const Dictionary& c = props.subDict("particles");
@@ -156,7 +164,36 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
     if (!(s.profileTo > s.profileFrom)) {
         throw profile.error("to", "must be greater than from");
     }
+    if (!std::isfinite(s.profileFrom) || !std::isfinite(s.profileTo)) {
+        throw profile.error(std::isfinite(s.profileFrom) ? "to" : "from",
+                            "must be a finite number");
+    }
     s.profileSpacing = getPositiveOrDefault<Scalar>(profile, "spacing", s.dx);
+    {
+        // The probe count in double, before the probes are allocated.
+        const double span = s.profileTo - s.profileFrom;
+        const double probes = span / s.profileSpacing + 1;
+        if (!(probes <= limits::maxProbes)) {
+            throw profile.error("spacing", showValue(s.profileSpacing) + " over " +
+                                               showValue(span) + " m gives about " +
+                                               showValue(probes) +
+                                               " probes, more than the limit " +
+                                               showValue(limits::maxProbes));
+        }
+        if (s.profileSpacing < s.dx / 100) {
+            throw profile.error("spacing", showValue(s.profileSpacing) +
+                                               " is below dx/100 = " + showValue(s.dx / 100) +
+                                               " (the surface is resolved to dx = " +
+                                               showValue(s.dx) + ")");
+        }
+        if (s.profileSpacing > span) {
+            throw profile.error("spacing", showValue(s.profileSpacing) +
+                                               " is longer than the profile from " +
+                                               showValue(s.profileFrom) + " to " +
+                                               showValue(s.profileTo) + " (" + showValue(span) +
+                                               " m): no profile to sample");
+        }
+    }
     s.surface.dx = s.dx;
     s.surface.bedY = 0;
     s.surface.yMax = s.yMax;
@@ -194,7 +231,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         plots.checkKeys({"enabled", "fields", "profiles"});
         s.plots.enabled = plots.getOrDefault<bool>("enabled", true);
         s.plots.fieldTimes = plots.getOrDefault<std::vector<Scalar>>("fields", {});
-        s.plots.profiles = getAtLeastOrDefault(plots, "profiles", 1, 3);
+        s.plots.profiles = io::getInRangeOrDefault(plots, "profiles", 1, 100, 3);
     }
 
     // ---- the report's own settings: only the block of the chosen report is allowed ----
