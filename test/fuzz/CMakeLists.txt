@@ -52,7 +52,9 @@ function(wcsph_add_fuzzer name source)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
-wcsph_fuzz_library(wcsph_fuzz_dictionary io/dictionary)
+# io/format: regular-file reading and the naming of odd bytes, used by every reader.
+wcsph_fuzz_library(wcsph_fuzz_format io/format)
+wcsph_fuzz_library(wcsph_fuzz_dictionary io/dictionary DEPS wcsph_fuzz_format)
 wcsph_add_fuzzer(dictionaryFuzz DictionaryFuzz.cpp LIBS wcsph_fuzz_dictionary)
 
 # Field-file readers (io/fields) and what they need: particles (ParticleSet), core headers,
