@@ -17,15 +17,18 @@ namespace wcsph::solver {
 namespace {
 
 /// sphSchemes shifting { type none | sun2017; coefficient 0.2; antiClumping 0.2;
-/// nearSurface 0.9; freeSurface 0.6; maxShift 0.1; } (sph/physics/ShiftingPair.hpp).
+/// nearSurface 0.9; surfaceBand 1.5; freeSurface 0.6; maxShift 0.1; }
+/// (sph/physics/ShiftingPair.hpp).
 sph::ShiftingParams readShifting(const io::Dictionary& d) {
-    d.checkKeys({"type", "coefficient", "antiClumping", "nearSurface", "freeSurface", "maxShift"});
+    d.checkKeys({"type", "coefficient", "antiClumping", "nearSurface", "surfaceBand",
+                 "freeSurface", "maxShift"});
     sph::ShiftingParams s;
     s.active = io::getEnumOrDefault<bool>(d, "type", {{"none", false}, {"sun2017", true}}, false);
     s.coefficient = io::getInRangeOrDefault(d, "coefficient", 0.0, 2.0, s.coefficient);
     s.antiClumping = io::getInRangeOrDefault(d, "antiClumping", 0.0, 1.0, s.antiClumping);
     s.freeSurface = io::getInRangeOrDefault(d, "freeSurface", 0.0, 1.0, s.freeSurface);
     s.nearSurface = io::getInRangeOrDefault(d, "nearSurface", s.freeSurface, 1.0, s.nearSurface);
+    s.surfaceBand = io::getInRangeOrDefault(d, "surfaceBand", 0.0, 3.0, s.surfaceBand);
     s.maxShift = io::getInRangeOrDefault(d, "maxShift", 0.0, 0.5, s.maxShift);
     return s;
 }

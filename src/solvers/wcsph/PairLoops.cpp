@@ -46,18 +46,24 @@ public:
 
     void shifts(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                 Scalar maxSpeed, std::vector<Vector2>& shift) const override {
+        const auto n = static_cast<std::ptrdiff_t>(a.size());
         shift.resize(a.size());
+        shiftSums_.resize(a.size());
+        const ParticleShifting<Kernel> sums{a, cells, kind, K_, shifting_.antiClumping,
+                                            1.0 / K_.W(dx_ * dx_), shiftSums_.data()};
+        shiftSumLoop_(sums, n);
         const Scalar Ma = maxSpeed / c0_;
-        const ParticleShifting<Kernel> body{a,
-                                            cells,
-                                            kind,
-                                            K_,
-                                            shifting_,
-                                            shifting_.coefficient * Ma * 4 * h_ * h_,
-                                            1.0 / K_.W(dx_ * dx_),
-                                            shifting_.maxShift * dx_,
-                                            shift.data()};
-        shift_(body, static_cast<std::ptrdiff_t>(a.size()));
+        const Scalar band = shifting_.surfaceBand * dx_;
+        const SurfaceBandShift body{a,
+                                    cells,
+                                    kind,
+                                    shiftSums_.data(),
+                                    shifting_,
+                                    shifting_.coefficient * Ma * 4 * h_ * h_,
+                                    shifting_.maxShift * dx_,
+                                    band * band,
+                                    shift.data()};
+        shiftBand_(body, n);
     }
 
     Scalar support() const override { return K_.support(); }
@@ -71,7 +77,10 @@ private:
     sph::NeighbourLoop<boundaries::GhostWallUpdate<Kernel>> wall_;
     sph::ShiftingParams shifting_;
     Scalar h_, c0_, dx_;
-    sph::NeighbourLoop<ParticleShifting<Kernel>> shift_;
+    sph::NeighbourLoop<ParticleShifting<Kernel>> shiftSumLoop_;
+    sph::NeighbourLoop<SurfaceBandShift> shiftBand_;
+    /// Scratch of the shifting passes (per particle, reused between steps).
+    mutable std::vector<sph::ShiftingSums<Scalar>> shiftSums_;
 };
 
 } // namespace

@@ -13,8 +13,17 @@
 /// Near the free surface the kernel is truncated and the concentration gradient points out
 /// of the water: there only the component tangent to the surface is kept (Lind et al.), and
 /// a particle whose kernel sum is below 'freeSurface' (a splash, a thin film) is not moved.
-/// The kernel sum Gamma_i = W(0) V_i + SUM_j W_ij V_j is ~1 inside the water (walls count),
-/// ~0.5 on a flat free surface.
+/// The kernel sum Gamma_i = W(0) V_i + SUM_j W_ij V_j is ~1 inside the water (walls count).
+/// Under a flat surface on the lattice (Gaussian, h = 4/3 dx) it is 0.71 on the top row,
+/// 0.953 on the second and 0.997 on the third, and the outward pull of those rows is 0.41,
+/// 0.11 and 0.009 (in units of 1/dx). So the surface is a band, not a row: a particle whose
+/// sum is below 'nearSurface' (0.9) is a surface particle, and a particle within
+/// 'surfaceBand' (1.5 dx) of a surface particle keeps only its tangential shift as well.
+/// Without the band the second row moved up every step and lifted the water by half a dx
+/// within a second in the still tank and the dam break (issue 11). A threshold on the sum
+/// alone cannot replace it: raised to 0.99 it also stripped the normal part from particles
+/// near the bed under a strong jet, whose sums dip with the very disorder the shift must
+/// repair (closest to the bed 0.20 dx against 0.36 dx at Fr1 = 3.5, doc/validation.md).
 
 #include "core/Types.hpp"
 #include "sph/kernels/Simd.hpp"
@@ -25,7 +34,8 @@ struct ShiftingParams {
     bool active = false;      ///< sphSchemes shifting { type sun2017; }; false: none
     Scalar coefficient = 0.2; ///< C in D = C Ma (2h)^2
     Scalar antiClumping = 0.2; ///< R
-    Scalar nearSurface = 0.9; ///< kernel sum below this: only the tangential part
+    Scalar nearSurface = 0.9; ///< kernel sum below this: a surface particle
+    Scalar surfaceBand = 1.5; ///< within this many dx of a surface particle: tangential only
     Scalar freeSurface = 0.6; ///< kernel sum below this: no shift
     Scalar maxShift = 0.1;    ///< largest shift of one step, in dx
 };
@@ -62,15 +72,16 @@ template <class T> [[gnu::always_inline]] inline ShiftingSums<Scalar> laneSums(c
 }
 
 /// The shift of one particle from its sums: D the diffusion coefficient C Ma (2h)^2 [m2],
-/// selfW = W(0) V_i, maxShift in metres.
+/// selfW = W(0) V_i, maxShift in metres; inBand: the particle lies within the surface band
+/// of a surface particle (only the tangential part is kept, as on the surface itself).
 inline Vector2 shiftFrom(const ShiftingSums<Scalar>& s, Scalar D, Scalar selfW, Scalar maxShift,
-                         const ShiftingParams& p) {
+                         const ShiftingParams& p, bool inBand = false) {
     const Scalar gamma = s.gamma + selfW;
     if (gamma < p.freeSurface) {
         return Vector2::Zero();
     }
     Vector2 d(-D * s.gx, -D * s.gy);
-    if (gamma < p.nearSurface) {
+    if (gamma < p.nearSurface || inBand) {
         const Vector2 c(s.cx, s.cy);
         const Scalar len = c.norm();
         if (len > 0) {

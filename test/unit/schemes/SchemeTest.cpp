@@ -1,6 +1,7 @@
 #include "generation/ChannelGeometry.hpp"
 #include "boundaries/walls/GhostWalls.hpp"
 #include "particles/CellList.hpp"
+#include "solvers/wcsph/PairLoops.hpp"
 #include "solvers/wcsph/WcsphScheme.hpp"
 #include "sph/physics/FluidPair.hpp"
 
@@ -147,6 +148,54 @@ TEST(WcsphScheme, CoarseHydrostaticTankWithShiftingStaysAtRest) {
     // The first row starts 0.5 dx above the bed and stays there.
     EXPECT_GT(scheme.minWallDistance(), 0.4);
     EXPECT_LT(scheme.minWallDistance(), 0.6);
+}
+
+// The surface band of the shifting (sph/physics/ShiftingPair.hpp) on the coarse tank's
+// lattice, with a large Ma so that every shift is visible: no fluid particle of the two top
+// rows moves along the vertical, the surface particles by their kernel sum and the second
+// row through the band. Without the band (surfaceBand 0) the second row moves up, out of the
+// water: the swelling of issue 11. (Within a support of the side walls, the ghosts above the
+// water tilt the normal of the surface particles; those are left out.)
+TEST(WcsphScheme, ShiftingKeepsTheSurfaceRowsInTheWater) {
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+    p.shifting.active = true;
+    auto secondRowLift = [&](double band) {
+        p.shifting.surfaceBand = band;
+        const auto loops = solvers::makePairLoops(p);
+        CellList cells(p.lo, p.hi, loops->support() + p.skin * p.h);
+        cells.build(ps.position);
+        ps.permute(cells.order());
+        PairArrays a;
+        a.pack(ps);
+        std::vector<Vector2> shift;
+        loops->shifts(a, cells, ps.kind.data(), 0.3 * p.eos.c0, shift);
+        double topY = -1e9;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] == ParticleKind::fluid) {
+                topY = std::max(topY, ps.position[i].y());
+            }
+        }
+        double lift = 0, topLift = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            // Away from the side walls, whose ghosts above the water tilt the normal.
+            const double x = ps.position[i].x();
+            if (ps.kind[i] != ParticleKind::fluid || x < 4 * t.dx || x > t.length - 4 * t.dx) {
+                continue;
+            }
+            const double below = (topY - ps.position[i].y()) / t.dx;
+            if (std::abs(below - 1) < 0.01) {
+                lift = std::max(lift, shift[i].y() / t.dx);
+            } else if (std::abs(below) < 0.01) {
+                topLift = std::max(topLift, std::abs(shift[i].y()) / t.dx);
+            }
+        }
+        EXPECT_LT(topLift, 1e-12) << "band " << band;
+        return lift;
+    };
+    EXPECT_LT(secondRowLift(1.5), 1e-12);
+    EXPECT_GT(secondRowLift(0.0), 1e-6);
 }
 
 namespace {

@@ -120,3 +120,33 @@ TEST(Shifting, FreeSurfaceRules) {
     const Vector2 capped = sph::shiftFrom(s, 1.0, selfW, 0.1 * dx, p);
     EXPECT_NEAR(capped.norm(), 0.1 * dx, 1e-15);
 }
+
+// The rows under the top row of a half-space of water: their kernel still reaches the
+// surface, so their concentration gradient points out of the water (issue 11: with the
+// tangential rule on the top row alone the second row moved up every step and the water
+// swelled by half a dx in the tank and the dam break). The second row's sum is above the
+// surface threshold, so it is the surface band (a surface particle within 1.5 dx, found by
+// the scheme's second pass) that removes its normal part; the third row, beyond the band,
+// keeps its whole shift, whose outward pull is a tenth of the second row's.
+TEST(Shifting, RowsBelowTheSurfaceDoNotMoveOutOfTheWater) {
+    const kernels::RenormalisedGaussian K(4.0 / 3.0 * dx);
+    const double selfW = K.W(0) * dx * dx;
+    const sph::ShiftingParams p;
+    std::vector<Vector2> half = lattice(10);
+    std::erase_if(half, [](const Vector2& x) { return x.y() > 1e-12; });
+    auto sumsOfRow = [&](int row) {
+        const Vector2 xi(0.0, -row * dx);
+        std::vector<Vector2> others = half;
+        std::erase_if(others, [&](const Vector2& x) { return (x - xi).squaredNorm() < 1e-20; });
+        return sumsAt(xi, others, K);
+    };
+    const sph::ShiftingSums second = sumsOfRow(1);
+    EXPECT_LT(second.gy, 0); // the raw shift -D gy points up, out of the water
+    EXPECT_GT(second.gamma + selfW, p.nearSurface); // not a surface particle by its sum
+    EXPECT_GT(sph::shiftFrom(second, 1e-6, selfW, 1.0, p, false).y(), 0);
+    const Vector2 d = sph::shiftFrom(second, 1e-6, selfW, 1.0, p, true);
+    EXPECT_LT(std::abs(d.y()), 1e-9 * 1e-6 * std::abs(second.gy));
+    EXPECT_GT(p.surfaceBand, 1.0); // the second row lies 1 dx under the top row
+    const sph::ShiftingSums third = sumsOfRow(2);
+    EXPECT_LT(std::abs(third.gy), 0.1 * std::abs(second.gy));
+}
