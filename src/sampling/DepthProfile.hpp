@@ -22,6 +22,13 @@ struct DepthProfile {
     std::size_t size() const { return x.size(); }
 };
 
+/// A closed x range [from, to] [m].
+struct XRange {
+    Scalar from = 0;
+    Scalar to = 0;
+    bool contains(Scalar x) const { return x >= from && x <= to; }
+};
+
 /// A wave crest of a profile: position and depth [m].
 struct Crest {
     Scalar x = 0;

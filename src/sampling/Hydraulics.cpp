@@ -20,6 +20,20 @@ Scalar jumpHeadLoss(Scalar h1, Scalar h2) {
     return (h2 - h1) * (h2 - h1) * (h2 - h1) / (4 * h1 * h2);
 }
 
+Scalar headLossRatio(Scalar Y, Scalar Fr1) {
+    return (Y - 1) * (Y - 1) * (Y - 1) / (2 * Y * (2 + Fr1 * Fr1));
+}
+
+Scalar rollerLengthHager(Scalar h1, Scalar Fr1) { return h1 * (-12 + 160 * std::tanh(Fr1 / 20)); }
+
+Scalar rollerLengthWangChanson(Scalar h1, Scalar Fr1) { return 6 * h1 * (Fr1 - 1); }
+
+Scalar jumpLengthSilvester(Scalar h1, Scalar Fr1) {
+    return Fr1 >= 1 ? 9.75 * h1 * std::pow(Fr1 - 1, 1.01) : std::nan("");
+}
+
+Scalar hagerProfile(Scalar xOverLr) { return std::tanh(1.5 * xOverLr); }
+
 Scalar specificEnergy(Scalar h, Scalar U, Scalar g) { return h + U * U / (2 * g); }
 
 Scalar criticalDepth(Scalar q, Scalar g) { return std::cbrt(q * q / g); }

@@ -26,12 +26,6 @@
 
 namespace wcsph::sampling {
 
-/// A closed x range [from, to] [m].
-struct XRange {
-    Scalar from = 0;
-    Scalar to = 0;
-};
-
 struct JumpParams {
     Scalar h1 = 0.01;        ///< nominal inflow depth [m]
     Scalar U1 = 0.589;       ///< nominal inflow velocity [m/s]
@@ -45,6 +39,9 @@ struct JumpParams {
     bool undular = false;    ///< undular jump: toe = first crest, report the wave train
     Scalar crestProminence = 0.0005; ///< hysteresis of the crest search [m]
     Scalar rollerLevel = 0.95; ///< roller end at this fraction of the downstream depth
+    Scalar jumpLevel = 0.99;   ///< jump end at this fraction of the downstream depth
+    Scalar surfaceLayer = 0.002; ///< top layer of the surface velocity: within this of eta [m]
+    Scalar jumpPosition = 0.7; ///< x of the initial jump (particleProperties) [m]
 };
 
 /// Depth profile and discharges at one write time.

@@ -21,7 +21,11 @@ void Report::section(const std::string& heading) {
 
 void Report::value(const std::string& name, Scalar v, const std::string& unit,
                    const std::string& note) {
-    std::string line = "  " + padded(name, 30) + padded(number(v, 6), 13) + padded(unit, 8);
+    word(name, padded(number(v, 6), 13) + unit, note);
+}
+
+void Report::word(const std::string& name, const std::string& word, const std::string& note) {
+    std::string line = "  " + padded(name, 30) + padded(word, 21);
     if (!note.empty()) {
         line += "# " + note;
     }
@@ -68,6 +72,50 @@ std::string Report::text() const {
         }
         os << "\n# " << (checks() - failures()) << " of " << checks() << " targets passed"
            << (allPassed() ? "" : ": " + std::to_string(failures()) + " FAILED") << "\n";
+    }
+    return os.str();
+}
+
+void ReportValues::set(const std::string& key, Scalar v) {
+    if (!std::isfinite(v)) {
+        set(key, std::string("nan"));
+        return;
+    }
+    std::ostringstream os;
+    os << std::setprecision(10) << v;
+    set(key, os.str());
+}
+
+void ReportValues::set(const std::string& key, const std::string& text) {
+    // A value is one word for the scripts' "read key value": blanks would split it.
+    std::string v = text.empty() ? "nan" : text;
+    for (char& c : v) {
+        if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+            c = '_';
+        }
+    }
+    for (auto& e : entries_) {
+        if (e.first == key) {
+            e.second = v;
+            return;
+        }
+    }
+    entries_.emplace_back(key, v);
+}
+
+std::string ReportValues::get(const std::string& key) const {
+    for (const auto& e : entries_) {
+        if (e.first == key) {
+            return e.second;
+        }
+    }
+    return "";
+}
+
+std::string ReportValues::text() const {
+    std::ostringstream os;
+    for (const auto& [k, v] : entries_) {
+        os << k << " " << v << "\n";
     }
     return os.str();
 }

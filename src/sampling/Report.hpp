@@ -16,6 +16,7 @@
 #include "core/Types.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wcsph::sampling {
@@ -27,6 +28,8 @@ public:
     void section(const std::string& heading);
     void value(const std::string& name, Scalar v, const std::string& unit,
                const std::string& note = "");
+    /// A named value that is a word, not a number (e.g. "regime  breaking").
+    void word(const std::string& name, const std::string& word, const std::string& note = "");
     /// A line of free text (e.g. a definition or a warning).
     void note(const std::string& text);
     /// Record a target; returns pass.
@@ -48,6 +51,23 @@ private:
     std::string title_;
     std::vector<std::string> lines_;
     std::vector<Target> targets_;
+};
+
+/// The report's figures for scripts (postProcessing/jumpSample/reportValues.dat): one
+/// "key value" line each, in the order first set, with "nan" where a value is not available
+/// (NaN or infinite), so that a script can read every key of every case without parsing
+/// the report's text. Setting a key again replaces its value.
+class ReportValues {
+public:
+    void set(const std::string& key, Scalar v);
+    void set(const std::string& key, const std::string& text);
+    /// The value text of a key ("" when it was never set).
+    std::string get(const std::string& key) const;
+    std::size_t size() const { return entries_.size(); }
+    std::string text() const;
+
+private:
+    std::vector<std::pair<std::string, std::string>> entries_;
 };
 
 /// v with 'digits' significant digits, "n/a" when not finite.

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -119,6 +120,33 @@ RunResult runQuiet(const SampleSettings& s, const RunOptions& o) {
     return run(s, o, log);
 }
 
+/// The keys of reportValues.dat that the Froude-sweep script reads (issue 11).
+const char* const requiredKeys[] = {
+    "caseName", "Fr1Imposed", "Fr1Measured", "h1Imposed", "h1Measured", "h2Belanger",
+    "h2Measured", "h2Error", "h1Error", "toeMean", "toeOverL", "toeDriftOverU1", "qOutError",
+    "rollerLengthLevel", "rollerLengthVelocity", "rollerLengthHager", "rollerLengthWangChanson",
+    "jumpLength", "profileRmsHager", "headLossRatioMeasured", "headLossRatioExactMeasured",
+    "headLossRatioExactBelanger", "regime", "toeRms", "toeFrequency", "surfaceFluctuation",
+    "densityNoiseSubcritical", "densityNoiseRoller", "minBedDistanceDx", "targetsPassed",
+    "targetsTotal"};
+
+/// reportValues.dat as a map; fails the test on a line that is not exactly "key value" or
+/// on a key given twice.
+std::map<std::string, std::string> readValues(const fs::path& file) {
+    std::map<std::string, std::string> v;
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream ls(line);
+        std::string key, value, extra;
+        ls >> key >> value;
+        EXPECT_FALSE(key.empty() || value.empty() || (ls >> extra)) << "line: " << line;
+        EXPECT_EQ(v.count(key), 0u) << "key twice: " << key;
+        v[key] = value;
+    }
+    return v;
+}
+
 bool hasLine(const sampling::Report& r, const std::string& start) {
     for (const std::string& l : r.targetLines()) {
         if (l.rfind(start, 0) == 0) {
@@ -153,6 +181,65 @@ TEST(JumpSampleSettings, defaultsFromParticleProperties) {
     EXPECT_DOUBLE_EQ(d.damBreak.h0, 0.02);
     EXPECT_DOUBLE_EQ(d.damBreak.h1, 0.01);
     EXPECT_DOUBLE_EQ(d.damBreak.x0, 0.5);
+}
+
+TEST(JumpSampleSettings, rangesDefaultFromTheCaseGeometry) {
+    // The tutorial's flume: L = 1.4, jump at 0.7, h1 = 10 mm, h2 = 22.06 mm, dx = 2 mm.
+    const SampleSettings t = parse("", channelProps);
+    EXPECT_NEAR(t.jump.upstream.from, 0.07, 1e-12);        // 0.05 L
+    EXPECT_NEAR(t.jump.upstream.to, 0.35, 1e-12);          // min(0.25 L, jumpPosition / 2)
+    EXPECT_NEAR(t.jump.downstream.from, 1.05, 1e-12);      // max(0.75 L, 0.7 + 8 h2 = 0.876)
+    EXPECT_NEAR(t.jump.downstream.to, 1.33, 1e-12);        // 0.95 L
+    EXPECT_NEAR(t.inflowSection, 0.02, 1e-12);             // 10 dx
+    EXPECT_NEAR(t.outflowSection, 1.38, 1e-12);            // L - 10 dx
+    EXPECT_NEAR(t.sectionWidth, 0.02, 1e-12);              // 10 dx
+    EXPECT_NEAR(t.jump.smoothing, 0.01, 1e-12);            // max(4 dx, h1)
+    EXPECT_NEAR(t.jump.surfaceLayer, 0.004, 1e-12);        // 2 dx
+    EXPECT_NEAR(t.jump.crestProminence, 0.25 * (0.0220605 - 0.01), 1e-12);
+    EXPECT_NEAR(t.sections.front(), 0.14, 1e-12);          // L/10 .. 9L/10
+    EXPECT_NEAR(t.sections.back(), 1.26, 1e-12);
+    EXPECT_DOUBLE_EQ(t.jump.jumpLevel, 0.99);
+
+    // A user's edit of jumpGenerateDict alone: h1 15 mm, Fr1 2.5, L 2.1 m, jump at 1.05 m,
+    // dx 3 mm (doc/validation.md): every range follows.
+    const std::string edited = R"(
+type channel; dx 0.003; rho0 1000; c0 20; g (0 -9.81); nWallLayers 4;
+length 2.1; jumpPosition 1.05;
+domain { min (-0.024 -0.015); max (2.124 0.1); }
+inflow { xStart -0.012; xEnd 0; depth 0.015; velocity 0.959; layers 4; }
+outflow { xStart 2.1; xEnd 2.112; depth 0.0461; velocity 0.312; layers 4; }
+BelangerDepth 0.0461;
+)";
+    const SampleSettings e = parse("", edited);
+    EXPECT_NEAR(e.jump.upstream.from, 0.105, 1e-12);
+    EXPECT_NEAR(e.jump.upstream.to, 0.525, 1e-12);
+    EXPECT_NEAR(e.jump.downstream.from, 1.575, 1e-12);
+    EXPECT_NEAR(e.jump.downstream.to, 1.995, 1e-12);
+    EXPECT_NEAR(e.outflowSection, 2.07, 1e-12);
+    EXPECT_NEAR(e.jump.smoothing, 0.015, 1e-12);
+    EXPECT_NEAR(e.jump.surfaceLayer, 0.006, 1e-12);
+    // A long jump (Fr1 = 6, h2 = 8 h1) in the 1.4 m flume: the downstream range starts 8 h2
+    // past the jump, but keeps 0.1 L before 0.95 L (the report's NOTE flags the overlap).
+    EXPECT_NEAR(defaultDownstream(1.4, 0.7, 0.05).from, 1.1, 1e-12);
+    EXPECT_NEAR(defaultDownstream(1.4, 0.7, 0.08).from, 1.19, 1e-12);
+    // A jump placed near the inlet: the upstream range ends half-way to it, 2 h1 at least.
+    EXPECT_NEAR(defaultUpstream(1.4, 0.3, 0.01).to, 0.15, 1e-12);
+    EXPECT_NEAR(defaultUpstream(1.4, 0.1, 0.01).to, 0.09, 1e-12);
+    // Without jumpPosition (an older particleProperties): the middle of the flume.
+    EXPECT_NEAR(parse("", std::string(channelProps).replace(
+                              std::string(channelProps).find("jumpPosition 0.7;"), 17, ""))
+                    .jump.jumpPosition,
+                0.7, 1e-12);
+
+    // Explicit values win.
+    const SampleSettings x =
+        parse("upstream { to 0.3; }\ndownstream { from 1.1; }\njump { surfaceLayer 0.002; }",
+              channelProps);
+    EXPECT_NEAR(x.jump.upstream.from, 0.07, 1e-12);
+    EXPECT_NEAR(x.jump.upstream.to, 0.3, 1e-12);
+    EXPECT_NEAR(x.jump.downstream.from, 1.1, 1e-12);
+    EXPECT_NEAR(x.jump.downstream.to, 1.33, 1e-12);
+    EXPECT_NEAR(x.jump.surfaceLayer, 0.002, 1e-12);
 }
 
 TEST(JumpSampleSettings, dictionaryKeys) {
@@ -205,6 +292,21 @@ TEST(JumpSampleSettings, errorsNameFileLineAndKeyword) {
     EXPECT_NE(errorOf("jump { tpye full; }", channelProps).find("did you mean 'type'"),
               std::string::npos);
     EXPECT_NE(errorOf("damBreak { h0 0.005; }", damProps).find("h0 > h1"), std::string::npos);
+    // Issue 11's keys.
+    EXPECT_NE(errorOf("\njump { surfaceLayer -0.002; }", channelProps)
+                  .find("system/jumpSampleDict:2: surfaceLayer: must be positive, found -0.002"),
+              std::string::npos)
+        << errorOf("\njump { surfaceLayer -0.002; }", channelProps);
+    EXPECT_NE(errorOf("jump { surfaceLayer 0.05; }", channelProps)
+                  .find("surfaceLayer: 0.05 is deeper than Belanger's h2"),
+              std::string::npos);
+    EXPECT_NE(errorOf("\n\njump { jumpLevel 2; }", channelProps)
+                  .find("system/jumpSampleDict:3: jumpLevel: must be between 0.5 and 1.5, found 2"),
+              std::string::npos)
+        << errorOf("\n\njump { jumpLevel 2; }", channelProps);
+    EXPECT_NE(errorOf("jump { rollerLevel 0; }", channelProps)
+                  .find("rollerLevel: must be between 0.5 and 1.5, found 0"),
+              std::string::npos);
 }
 
 TEST(JumpSampleSettings, averagingWindow) {
@@ -241,10 +343,16 @@ TEST(JumpSampleRun, latticeJumpPassesAndWritesItsFiles) {
         parse("sections (0.2 0.7 1.2);\naveraging { lastFraction 1; }", channelProps);
     const RunResult r = runQuiet(s, c.options());
     EXPECT_TRUE(r.report.allPassed()) << r.report.text();
-    EXPECT_EQ(r.report.checks(), 6u);
+    // Issue 4's six targets, then issue 11's bed distance, appended.
+    EXPECT_EQ(r.report.checks(), 7u);
+    EXPECT_EQ(r.report.targetLines().back().rfind(
+                  "PASS  closest fluid particle to the bed above 0.25 dx", 0),
+              0u)
+        << r.report.text();
     const fs::path out = c.dir() / "postProcessing" / "jumpSample";
     for (const char* f : {"report.dat", "depthProbes.dat", "toe.dat", "1/surface.dat",
-                          "2/surface.dat"}) {
+                          "2/surface.dat", "reportValues.dat", "meanSurface.dat",
+                          "rollerProfile.dat"}) {
         EXPECT_TRUE(fs::exists(out / f)) << f;
     }
     std::ifstream probes(out / "depthProbes.dat");
@@ -263,6 +371,77 @@ TEST(JumpSampleRun, latticeJumpPassesAndWritesItsFiles) {
     const std::string text = r.report.text();
     EXPECT_NE(text.find("resolution h1/dx"), std::string::npos);
     EXPECT_NE(text.find("PASS  downstream depth within 3% of Belanger h2"), std::string::npos);
+
+    // reportValues.dat: every key the Froude-sweep script reads, once each, one word each.
+    const std::map<std::string, std::string> v = readValues(out / "reportValues.dat");
+    for (const char* key : requiredKeys) {
+        EXPECT_EQ(v.count(key), 1u) << key;
+    }
+    EXPECT_EQ(v.at("caseName"), c.dir().filename().string());
+    EXPECT_NEAR(std::stod(v.at("h2Measured")), 0.022, 1e-4);
+    EXPECT_NEAR(std::stod(v.at("h1Measured")), 0.01, 1e-4);
+    EXPECT_NEAR(std::stod(v.at("Fr1Imposed")), 1.88053, 1e-5);
+    EXPECT_NEAR(std::stod(v.at("toeOverL")), 0.5, 0.01);
+    EXPECT_NEAR(std::stod(v.at("minBedDistanceDx")), 0.5, 1e-9); // the lattice's first row
+    EXPECT_NEAR(std::stod(v.at("rollerLengthHager")), 0.01 * (-12 + 160 * std::tanh(1.88053 / 20)),
+                1e-6);
+    // A step with a forward surface velocity everywhere: no roller, no wave train.
+    EXPECT_EQ(v.at("regime"), "none");
+    EXPECT_EQ(v.at("rollerLengthLevel"), "nan");
+    EXPECT_EQ(v.at("densityNoiseRoller"), "nan");
+    EXPECT_EQ(v.at("targetsPassed"), "7");
+    EXPECT_EQ(v.at("targetsTotal"), "7");
+    // Two times only: too few for a toe frequency.
+    EXPECT_EQ(v.at("toeFrequency"), "nan");
+    EXPECT_LT(std::stod(v.at("densityNoiseSubcritical")), 0.01); // hydrostatic lattice
+    EXPECT_EQ(text.find("NOTE:"), std::string::npos) << text;
+}
+
+TEST(JumpSampleRun, bedDistanceTargetFailsBelowAQuarterSpacing) {
+    TempCase c("bed");
+    c.write("constant/particleProperties", channelProps);
+    const ParticleSet ps = latticeJump(0.7);
+    c.writeTime("1", ps);
+    ParticleSet low = ps;
+    for (std::size_t j = 0; j < low.size(); ++j) {
+        if (low.kind[j] == ParticleKind::fluid && std::abs(low.position[j].x() - 1.001) < 1e-6 &&
+            low.position[j].y() < 0.002) {
+            low.position[j].y() = 0.1 * 0.002; // 0.1 dx above the bed
+        }
+    }
+    c.writeTime("2", low);
+    c.writeTime("3", ps);
+    const RunResult r =
+        runQuiet(parse("averaging { lastFraction 1; }", channelProps), c.options());
+    EXPECT_TRUE(hasLine(r.report, "FAIL  closest fluid particle to the bed above 0.25 dx"))
+        << r.report.text();
+    EXPECT_NE(r.report.text().find("closest fluid to the bed      0.1 "), std::string::npos)
+        << r.report.text();
+    const auto v = readValues(c.dir() / "postProcessing/jumpSample/reportValues.dat");
+    EXPECT_NEAR(std::stod(v.at("minBedDistanceDx")), 0.1, 1e-9);
+    EXPECT_EQ(v.at("minBedDistanceTime"), "2");
+}
+
+TEST(JumpSampleRun, notesWhenARangeHoldsTheJump) {
+    TempCase c("notes");
+    c.write("constant/particleProperties", channelProps);
+    // Toe at 0.2 m: inside the default upstream range 0.07 .. 0.35 m.
+    c.writeTime("1", latticeJump(0.2));
+    const RunResult up = runQuiet(parse("", channelProps), c.options());
+    EXPECT_NE(up.report.text().find("NOTE: the upstream range x = 0.07 .. 0.35 m reaches the toe"),
+              std::string::npos)
+        << up.report.text();
+    EXPECT_EQ(up.report.text().find("NOTE: the downstream range"), std::string::npos);
+    // Toe at 1.2 m: inside the default downstream range 1.05 .. 1.33 m.
+    TempCase d("notes2");
+    d.write("constant/particleProperties", channelProps);
+    d.writeTime("1", latticeJump(1.2));
+    const RunResult down = runQuiet(parse("", channelProps), d.options());
+    EXPECT_NE(down.report.text().find("NOTE: the downstream range x = 1.05 .. 1.33 m overlaps the "
+                                      "jump"),
+              std::string::npos)
+        << down.report.text();
+    EXPECT_EQ(down.report.text().find("NOTE: the upstream range"), std::string::npos);
 }
 
 TEST(JumpSampleRun, drownedJumpAndLostParticlesFail) {

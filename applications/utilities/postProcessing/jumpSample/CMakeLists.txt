@@ -1,6 +1,6 @@
 # jumpSample: the case handling is a small library so that the unit tests can drive it.
 add_library(jumpSampleCase STATIC SampleSettings.cpp JumpSampleCase.cpp CaseReports.cpp
-                           Plots.cpp)
+                           JumpReport.cpp JumpStructureReport.cpp Plots.cpp)
 target_include_directories(jumpSampleCase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jumpSampleCase PUBLIC wcsph_sampling wcsph_dictionary wcsph_fields
                                             wcsph_case)

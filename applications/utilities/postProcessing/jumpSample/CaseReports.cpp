@@ -25,14 +25,11 @@ using sampling::percent;
 using sampling::within;
 
 namespace {
-
 constexpr Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+} // namespace
 
-/// The counters the solver writes in <time>/uniform/buffers.
-struct Buffers {
-    Label created = 0, removed = 0, backflow = 0;
-    Scalar massIn = 0, massOut = 0;
-};
+// ---------------------------------------------------------------------------------------
+// shared by the reports
 
 std::optional<Buffers> readBuffers(const fs::path& timeDir) {
     const fs::path file = timeDir / "uniform" / "buffers";
@@ -56,157 +53,6 @@ std::string rangeText(const sampling::XRange& r) {
 std::string windowText(const std::vector<Sampled>& samples, const std::vector<std::size_t>& w) {
     return "t = " + number(samples[w.front()].t) + " .. " + number(samples[w.back()].t) +
            " s, " + std::to_string(w.size()) + " write times";
-}
-
-} // namespace
-
-
-// ---------------------------------------------------------------------------------------
-// jump
-
-void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
-                const std::vector<std::size_t>& window, const fs::path& caseDir, Report& r,
-                std::vector<Scalar>& toeSeries) {
-    const sampling::JumpParams& jp = s.jump;
-    std::vector<sampling::JumpSample> js;
-    for (std::size_t i : window) {
-        const Sampled& a = samples[i];
-        js.push_back({a.t, a.profile, a.qIn, a.qUpstream, a.qOut});
-    }
-    const sampling::JumpResult jr = sampling::analyseJump(js, jp);
-    for (const Sampled& a : samples) {
-        const auto toe = sampling::jumpToe(a.profile, jp);
-        toeSeries.push_back(toe ? *toe : nan);
-    }
-    const Scalar fr1 = sampling::froude(jp.U1, jp.h1, jp.g);
-    const Scalar q1 = jp.h1 * jp.U1;
-
-    r.section("Case");
-    r.value("jump type", fr1, "Fr1", jp.undular ? "undular (toe = first crest)"
-                                                : "full (toe = first rise to h1 + (h2-h1)/2)");
-    r.value("dx", s.dx, "m", "particle spacing");
-    r.value("resolution h1/dx", jp.h1 / s.dx, "", "particles per h1");
-    r.value("averaging window", samples[window.back()].t - samples[window.front()].t, "s",
-            windowText(samples, window));
-
-    r.section("Conjugate depths");
-    r.value("h1 imposed", jp.h1, "m", "inflow buffer depth");
-    r.value("h1 measured", jr.h1, "m", "mean over " + rangeText(jp.upstream));
-    r.value("h1 relative error", 100 * (jr.h1 / jp.h1 - 1), "%");
-    r.value("h2 Belanger", jp.h2, "m", "from the imposed h1, U1");
-    r.value("h2 measured", jr.h2, "m", "mean over " + rangeText(jp.downstream));
-    r.value("h2 relative error", 100 * (jr.h2 / jp.h2 - 1), "%", "against Belanger");
-    r.value("h2 Belanger of measured h1", jr.h2FromMeasured, "m", "from measured h1, Fr1");
-    if (s.continuityDepth > 0) {
-        r.value("h2 continuity h1 U1/U2", s.continuityDepth, "m",
-                "U2 = " + number(s.U2) + " m/s imposed at the outflow");
-    }
-
-    r.section("Froude number and discharge");
-    r.value("Fr1 imposed", fr1, "", "U1 / sqrt(g h1), U1 = " + number(jp.U1) + " m/s");
-    r.value("U1 measured", jr.U1, "m/s", "q over the upstream range / h1 measured");
-    r.value("Fr1 measured", jr.Fr1, "", "upstream range");
-    r.value("q imposed h1 U1", q1, "m2/s");
-    r.value("q inflow section", jr.qIn, "m2/s",
-            "band x = " + number(s.inflowSection) + " +- " + number(0.5 * s.sectionWidth) + " m");
-    r.value("q upstream range", jr.qUpstream, "m2/s", rangeText(jp.upstream));
-    r.value("q outflow section", jr.qOut, "m2/s",
-            "band x = " + number(s.outflowSection) + " +- " + number(0.5 * s.sectionWidth) +
-                " m");
-    const auto b0 = readBuffers(caseDir / samples[window.front()].name);
-    const auto b1 = readBuffers(caseDir / samples[window.back()].name);
-    const Scalar span = samples[window.back()].t - samples[window.front()].t;
-    if (b0 && b1 && span > 0) {
-        r.value("q in (buffer counters)", (b1->massIn - b0->massIn) / (s.rho0 * span), "m2/s",
-                "mass turned fluid at the inflow / (rho0 dt)");
-        r.value("q out (buffer counters)", (b1->massOut - b0->massOut) / (s.rho0 * span),
-                "m2/s", "mass removed at the outflow / (rho0 dt)");
-    }
-
-    r.section("Toe and roller");
-    r.value("toe position", jr.toeMean, "m",
-            "window mean; found at " + std::to_string(jr.toeFound) + " of " +
-                std::to_string(jr.samples) + " times");
-    r.value("toe / L", jr.toeMean / jp.length, "", "middle half: 0.25 .. 0.75");
-    r.value("toe drift speed", jr.toeFit.valid() ? jr.toeFit.slope : nan, "m/s",
-            "least-squares fit over the window, +- " + number(jr.toeFit.slopeError) + " m/s");
-    r.value("toe drift / U1", jr.toeFit.valid() ? 100 * jr.toeFit.slope / jp.U1 : nan, "%");
-    if (!jp.undular) {
-        r.value("roller length Lr", jr.rollerLength, "m",
-                "toe to " + number(jp.rollerLevel) + " h2 measured; found at " +
-                    std::to_string(jr.rollerFound) + " times");
-        r.value("Lr / h1", jr.rollerLength / jp.h1, "");
-    }
-
-    r.section("Energy");
-    r.value("E1 - E2 measured", jr.energyLoss, "m",
-            "E = h + q^2/(2 g h^2), measured depths, q inflow section");
-    r.value("(h2-h1)^3/(4 h1 h2) measured", jr.energyLossTheory, "m", "measured depths");
-    r.value("(h2-h1)^3/(4 h1 h2) nominal", jr.energyLossNominal, "m", "h1 and Belanger h2");
-    r.value("E1 nominal", sampling::specificEnergy(jp.h1, jp.U1, jp.g), "m");
-
-    if (jp.undular) {
-        r.section("Undular jump");
-        r.value("first crest position", jr.crestX, "m", "window mean");
-        r.value("first crest depth", jr.crestDepth, "m");
-        r.value("first crest amplitude", jr.crestAmplitude, "m", "crest depth - h2 measured");
-        r.value("crest estimate h1 Fr1^2", jr.crestEstimate, "m",
-                "solitary-wave estimate (rough bound)");
-        r.value("wavelength", jr.wavelength, "m",
-                "mean crest spacing; " + std::to_string(jr.wavelengthFound) + " times");
-        r.value("wavelength linear theory", jr.wavelengthTheory, "m",
-                "U2^2 = (g/k) tanh(k h2), U2 = h1 U1 / h2");
-    }
-
-    // Particles lost: back through the inlet (the solver counts them), through the bed
-    // (found below it), or missing from the count balance.
-    r.section("Particles");
-    std::size_t belowBed = 0;
-    for (const Sampled& a : samples) {
-        belowBed = std::max(belowBed, a.belowBed);
-    }
-    const auto bLast = readBuffers(caseDir / samples.back().name);
-    Scalar backflow = nan, unaccounted = nan;
-    if (bLast) {
-        backflow = static_cast<Scalar>(bLast->backflow);
-        if (s.initialParticles >= 0) {
-            unaccounted = static_cast<Scalar>(s.initialParticles + bLast->created -
-                                              bLast->removed - bLast->backflow -
-                                              static_cast<Label>(samples.back().nonWall));
-        }
-    }
-    r.value("back through the inlet", backflow, "",
-            "backflow counter at t = " + samples.back().name);
-    r.value("below the bed (max)", static_cast<Scalar>(belowBed), "", "fluid with y < 0");
-    r.value("unaccounted", unaccounted, "",
-            "N(0) + created - removed - backflow - N(t), non-wall particles");
-
-    // ---- targets (issue 4) ----
-    r.check("downstream depth within 3% of Belanger h2", within(jr.h2, jp.h2, 0.03),
-            compare(jr.h2, jp.h2, "m"));
-    r.check("upstream depth within 3% of h1", within(jr.h1, jp.h1, 0.03),
-            compare(jr.h1, jp.h1, "m"));
-    const bool toeEverywhere = jr.toeFound == jr.samples && jr.samples > 0;
-    const bool middle = toeEverywhere && jr.toeMean >= 0.25 * jp.length &&
-                        jr.toeMean <= 0.75 * jp.length;
-    r.check("toe inside the middle half of the flume", middle,
-            "toe " + number(jr.toeMean) + " m in [" + number(0.25 * jp.length) + ", " +
-                number(0.75 * jp.length) + "] m" +
-                (toeEverywhere ? "" : "; no toe at " +
-                                          std::to_string(jr.samples - jr.toeFound) + " times"));
-    const bool drift = toeEverywhere && jr.toeFit.valid() &&
-                       std::abs(jr.toeFit.slope) < 0.01 * jp.U1;
-    r.check("toe drift below 1% of U1", drift,
-            "|" + number(jr.toeFit.valid() ? jr.toeFit.slope : nan) + "| m/s vs " +
-                number(0.01 * jp.U1) + " m/s" + (jr.toeFit.valid() ? "" : " (fewer than 2 toes)"));
-    r.check("outflow discharge within 2% of h1 U1", within(jr.qOut, q1, 0.02),
-            compare(jr.qOut, q1, "m2/s"));
-    const bool noneUnaccounted = !std::isfinite(unaccounted) || unaccounted == 0;
-    const bool noneLost = belowBed == 0 && (!bLast || (backflow == 0 && noneUnaccounted));
-    r.check("no particle lost (wall, inlet)", noneLost,
-            "backflow " + number(backflow) + ", below bed " + std::to_string(belowBed) +
-                ", unaccounted " + number(unaccounted) +
-                (bLast ? "" : " (no uniform/buffers: counters unknown)"));
 }
 
 // ---------------------------------------------------------------------------------------

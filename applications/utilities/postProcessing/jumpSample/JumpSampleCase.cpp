@@ -10,6 +10,8 @@
 #include "sampling/FlowMeasures.hpp"
 #include "sampling/FreeSurface.hpp"
 #include "sampling/Hydraulics.hpp"
+#include "sampling/SurfaceStatistics.hpp"
+#include "sampling/WallDistance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -216,6 +218,14 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
             const auto& up = s.jump.upstream;
             a.qUpstream = sampling::rangeDischarge(ps, up.from, up.to);
             a.qOut = sampling::sectionDischarge(ps, s.outflowSection, s.sectionWidth);
+            // The solver's wall-check radius: its kernel support 3 h = 4 dx.
+            a.wall = sampling::closestFluidToWall(ps, 4 * s.dx);
+            if (std::binary_search(window.begin(), window.end(), i)) {
+                a.surfaceU = sampling::surfaceVelocitySums(ps, a.profile, s.jump.surfaceLayer,
+                                                           s.surface.bedY);
+                a.pressureDeviation = sampling::pressureDeviationSums(
+                    ps, a.profile, s.rho0, s.g, s.rho0 * s.g * s.jump.h1, s.surface.bedY);
+            }
         } else if (s.type == ReportType::tank) {
             a.tank = sampling::measureTank(ps, s.tank);
         }
@@ -233,14 +243,19 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
     const std::string caseName = fs::weakly_canonical(fs::absolute(o.caseDir)).filename().string();
     r = Report("jumpSample report: " + caseName + " (report " + reportName(s.type) + ")");
     std::vector<std::pair<std::string, Scalar>> levels;
+    sampling::ReportValues& kv = result.values;
+    kv.set("caseName", caseName);
+    kv.set("report", std::string(reportName(s.type)));
     if (s.type == ReportType::jump) {
-        std::vector<Scalar> toe;
-        jumpReport(s, samples, window, o.caseDir, r, toe);
+        JumpFiles files;
+        jumpReport(s, samples, window, o.caseDir, r, kv, files);
         writeSeries(out, result.outputDir / "toe.dat",
                     std::string("# Jump toe (") +
                         (s.jump.undular ? "first crest" : "first rise to h1 + (h2 - h1)/2") +
                         "), nan where none\n# Time  x_toe [m]\n",
-                    values, toe);
+                    values, files.toe);
+        out.add(result.outputDir / "meanSurface.dat", files.meanSurface);
+        out.add(result.outputDir / "rollerProfile.dat", files.rollerProfile);
         std::ostringstream os;
         os << "# Discharge per unit width [m2/s] at every write time: Hann-weighted sum of\n"
               "# u V at the inflow and outflow sections, box mean over the upstream range\n"
@@ -275,7 +290,10 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
         out.add(result.outputDir / "tank.dat", os.str());
         levels = {{"H", s.tank.depth}};
     }
+    kv.set("targetsPassed", static_cast<Scalar>(r.checks() - r.failures()));
+    kv.set("targetsTotal", static_cast<Scalar>(r.checks()));
     out.add(result.outputDir / "report.dat", r.text());
+    out.add(result.outputDir / "reportValues.dat", kv.text());
     out.writeAll();
 
     if (plots) {

@@ -9,6 +9,8 @@
 ///   depthProbes.dat        '# Probe i (x)' lines, '# Time h0 h1 ...', a row per time
 ///   toe.dat (jump) | front.dat (damBreak) | tank.dat (tank)   a row per time
 ///   report.dat             the report printed to stdout
+///   reportValues.dat       the report's figures, one 'key value' a line (nan: n/a)
+///   meanSurface.dat, rollerProfile.dat (jump)   the window-mean surface, the roller profile
 ///   plots.gp, *.png        gnuplot script and pictures (when gnuplot is installed)
 
 #include "SampleSettings.hpp"
@@ -32,6 +34,7 @@ struct RunOptions {
 
 struct RunResult {
     sampling::Report report{""};
+    sampling::ReportValues values; ///< reportValues.dat
     std::filesystem::path outputDir;
     std::vector<std::filesystem::path> pngs; ///< pictures made (empty without gnuplot)
 };

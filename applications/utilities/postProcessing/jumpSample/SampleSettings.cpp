@@ -110,6 +110,22 @@ Averaging parseAveraging(const Dictionary& dict, ReportType type) {
 
 } // namespace
 
+sampling::XRange defaultUpstream(Scalar L, Scalar jumpPosition, Scalar h1) {
+    // From 0.05 L (clear of the inflow section) to 0.25 L, but no further than half-way to
+    // the initial toe, so that a toe that retreats towards the inlet stays out of the range;
+    // at least 2 h1 long.
+    const Scalar from = 0.05 * L;
+    return {from, std::max(std::min(0.25 * L, 0.5 * jumpPosition), from + 2 * h1)};
+}
+
+sampling::XRange defaultDownstream(Scalar L, Scalar jumpPosition, Scalar h2) {
+    // To 0.95 L (clear of the outflow buffer), from 0.75 L or, for a long jump, from the
+    // initial toe plus 8 h2 (USBR's jump length 6 h2 and 2 h2 of toe motion), but leaving
+    // at least 0.1 L: a flume too short for its jump gets a NOTE in the report.
+    const Scalar to = 0.95 * L;
+    return {std::min(std::max(0.75 * L, jumpPosition + 8 * h2), to - 0.1 * L), to};
+}
+
 SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
     SampleSettings s;
     dict.checkKeys(topLevelKeys());
@@ -265,8 +281,12 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         j.smoothing = smoothing;
         s.continuityDepth = props.getOrDefault<Scalar>("continuityDepth", 0);
         s.U2 = props.found("outflow") ? props.subDict("outflow").get<Scalar>("velocity") : 0;
-        j.upstream = range(dict, "upstream", {0.05 * s.length, 0.25 * s.length});
-        j.downstream = range(dict, "downstream", {0.75 * s.length, 0.95 * s.length});
+        // Default ranges from the case (doc/jumpSample.md, "Defaults from the case"), so that
+        // a jumpGenerateDict edit (h1, U1, L, dx, jumpPosition) needs no jumpSampleDict edit.
+        const Scalar L = s.length;
+        j.jumpPosition = props.getOrDefault<Scalar>("jumpPosition", 0.5 * L);
+        j.upstream = range(dict, "upstream", defaultUpstream(L, j.jumpPosition, j.h1));
+        j.downstream = range(dict, "downstream", defaultDownstream(L, j.jumpPosition, j.h2));
 
         const Dictionary discharge = dict.subDictOrEmpty("discharge");
         discharge.checkKeys({"inflow", "outflow", "width"});
@@ -283,7 +303,8 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         }
 
         const Dictionary jd = dict.subDictOrEmpty("jump");
-        jd.checkKeys({"type", "toeSearchFrom", "crestProminence", "rollerLevel"});
+        jd.checkKeys({"type", "toeSearchFrom", "crestProminence", "rollerLevel", "jumpLevel",
+                      "surfaceLayer"});
         const Scalar fr1 = sampling::froude(j.U1, j.h1, s.g);
         const std::string jt = jd.getChoiceOrDefault("type", {"auto", "undular", "full"}, "auto");
         // Undular below Fr1 = 1.7 (the Chow/USBR classification, doc/physics notes 6.1).
@@ -291,7 +312,18 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         j.toeSearchFrom = jd.getOrDefault<Scalar>("toeSearchFrom", 0);
         j.crestProminence =
             getPositiveOrDefault<Scalar>(jd, "crestProminence", 0.25 * std::abs(j.h2 - j.h1));
-        j.rollerLevel = getPositiveOrDefault<Scalar>(jd, "rollerLevel", 0.95);
+        // Levels of the downstream depth: above 1.5 h2 no mean surface reaches them.
+        j.rollerLevel = io::getInRangeOrDefault<Scalar>(jd, "rollerLevel", 0.5, 1.5, 0.95);
+        j.jumpLevel = io::getInRangeOrDefault<Scalar>(jd, "jumpLevel", 0.5, 1.5, 0.99);
+        // The top layer: about two rows of particles below the surface (the 0.5 level of
+        // the fluid fraction lies half a spacing above the top row).
+        j.surfaceLayer = getPositiveOrDefault<Scalar>(jd, "surfaceLayer", 2 * s.dx);
+        if (j.surfaceLayer > j.h2) {
+            throw jd.error("surfaceLayer", showValue(j.surfaceLayer) +
+                                               " is deeper than Belanger's h2 = " +
+                                               showValue(j.h2) +
+                                               " m: the layer would hold the whole depth");
+        }
     } else if (s.type == ReportType::damBreak) {
         auto& b = s.damBreak;
         const Dictionary bd = dict.subDictOrEmpty("damBreak");

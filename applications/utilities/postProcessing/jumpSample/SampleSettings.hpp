@@ -66,6 +66,13 @@ struct SampleSettings {
     PlotSettings plots;
 };
 
+/// The default upstream range of a jump: [0.05 L, max(min(0.25 L, jumpPosition / 2),
+/// 0.05 L + 2 h1)].
+sampling::XRange defaultUpstream(Scalar L, Scalar jumpPosition, Scalar h1);
+/// The default downstream range of a jump: [min(max(0.75 L, jumpPosition + 8 h2), 0.85 L),
+/// 0.95 L].
+sampling::XRange defaultDownstream(Scalar L, Scalar jumpPosition, Scalar h2);
+
 /// Settings from the two parsed dictionaries (throws InputError naming file, line, key).
 SampleSettings parseSettings(const io::Dictionary& sampleDict, const io::Dictionary& properties);
 
