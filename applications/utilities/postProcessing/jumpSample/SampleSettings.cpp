@@ -262,10 +262,16 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
             throw dict.error(key, "used by 'report jump;' only");
         }
     }
-    const Scalar smoothingDefault = std::max(4 * s.dx, s.type == ReportType::jump
-                                                           ? props.subDict("inflow")
-                                                                 .get<Scalar>("depth")
-                                                           : 4 * s.dx);
+    // The features searched (toe, crests, bore front) are about one inflow depth wide: the
+    // default smoothing is that depth (the jump's h1, the dam break's still-water depth), and
+    // at least 4 dx, the scale of the SPH surface noise.
+    Scalar featureDepth = 0;
+    if (s.type == ReportType::jump) {
+        featureDepth = props.subDict("inflow").get<Scalar>("depth");
+    } else if (s.type == ReportType::damBreak && props.found("depth")) {
+        featureDepth = props.get<Scalar>("depth");
+    }
+    const Scalar smoothingDefault = std::max(4 * s.dx, featureDepth);
     const Scalar smoothing = getAtLeastOrDefault(profile, "smoothing", 0.0, smoothingDefault);
 
     if (s.type == ReportType::jump) {
@@ -348,8 +354,10 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
             throw bd.error(bd.found("h0") ? "h0" : "h1", "a dam break needs h0 > h1");
         }
         b.g = s.g;
-        b.behindFrom = getPositiveOrDefault<Scalar>(bd, "behindFrom", 0.25);
-        b.behindTo = bd.getOrDefault<Scalar>("behindTo", 0.05);
+        // The bore height is read from 12.5 h0 to 2.5 h0 behind the front (0.25 .. 0.05 m for
+        // h0 = 20 mm): clear of the breaking front, and ahead of the rarefaction.
+        b.behindFrom = getPositiveOrDefault<Scalar>(bd, "behindFrom", 12.5 * b.h0);
+        b.behindTo = bd.getOrDefault<Scalar>("behindTo", 2.5 * b.h0);
         if (!(b.behindFrom > b.behindTo) || b.behindTo < 0) {
             throw bd.error("behindTo", "needs behindFrom > behindTo >= 0");
         }
