@@ -181,6 +181,11 @@ TEST(JumpSampleSettings, defaultsFromParticleProperties) {
     EXPECT_DOUBLE_EQ(d.damBreak.h0, 0.02);
     EXPECT_DOUBLE_EQ(d.damBreak.h1, 0.01);
     EXPECT_DOUBLE_EQ(d.damBreak.x0, 0.5);
+    // The bore height from 12.5 h0 to 2.5 h0 behind the front, the front smoothed over h1.
+    EXPECT_NEAR(d.damBreak.behindFrom, 0.25, 1e-12);
+    EXPECT_NEAR(d.damBreak.behindTo, 0.05, 1e-12);
+    EXPECT_NEAR(d.damBreak.smoothing, 0.01, 1e-12);
+    EXPECT_NEAR(parse("damBreak { h0 0.04; }", damProps).damBreak.behindFrom, 0.5, 1e-12);
 }
 
 TEST(JumpSampleSettings, rangesDefaultFromTheCaseGeometry) {
