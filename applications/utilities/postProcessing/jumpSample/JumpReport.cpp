@@ -121,7 +121,7 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     r.value("toe drift / U1", jr.toeFit.valid() ? 100 * jr.toeFit.slope / jp.U1 : nan, "%");
     if (!jp.undular) {
         r.value("roller length Lr", jr.rollerLength, "m",
-                "toe to " + number(jp.rollerLevel) + " h2 measured; found at " +
+                "per time: toe to " + number(jp.rollerLevel) + " h2 measured; found at " +
                     std::to_string(jr.rollerFound) + " times");
         r.value("Lr / h1", jr.rollerLength / jp.h1, "");
     }
