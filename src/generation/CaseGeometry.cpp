@@ -4,6 +4,7 @@
 #include "generation/ChannelGeometry.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -34,6 +35,84 @@ Scalar velocity(const Dictionary& d, const std::string& key) {
                                str(limits::maxVelocity) + " m/s");
     }
     return v;
+}
+
+/// The inflow speed U1 from the one entry of 'up' that gives it (velocity, froude or
+/// discharge, with the depth h1), into 'given'. None or more than one is an error: at the
+/// 'upstream' line for none, at the later entry for two.
+Scalar upstreamVelocity(const Dictionary& d, const Dictionary& up, Scalar h1, Scalar g,
+                        UpstreamGiven& given) {
+    std::vector<UpstreamGiven> found;
+    for (UpstreamGiven k :
+         {UpstreamGiven::velocity, UpstreamGiven::froude, UpstreamGiven::discharge}) {
+        if (up.found(upstreamKeyword(k))) {
+            found.push_back(k);
+        }
+    }
+    if (found.empty()) {
+        throw d.error("upstream", "give the inflow speed with one of velocity (U1 [m/s]), "
+                                  "froude (Fr1 = U1 / sqrt(g h1)) or discharge (q = h1 U1 "
+                                  "[m2/s])");
+    }
+    if (found.size() > 1) {
+        // Name the entry written last: the first one stays the user's choice.
+        std::sort(found.begin(), found.end(), [&](UpstreamGiven a, UpstreamGiven b) {
+            return up.line(upstreamKeyword(a)) < up.line(upstreamKeyword(b));
+        });
+        const std::string first = upstreamKeyword(found[0]);
+        throw up.error(upstreamKeyword(found[1]),
+                       "give only one of velocity, froude and discharge: " + first +
+                           " is given too (line " + std::to_string(up.line(first)) + ")");
+    }
+    given = found.front();
+    const std::string key = upstreamKeyword(given);
+    Scalar u = 0;
+    switch (given) {
+    case UpstreamGiven::velocity:
+        return velocity(up, key);
+    case UpstreamGiven::froude:
+        u = getGreaterThan(up, key, 0.0) * std::sqrt(g * h1);
+        break;
+    case UpstreamGiven::discharge:
+        u = getGreaterThan(up, key, 0.0) / h1;
+        break;
+    }
+    if (!(std::isfinite(u) && u > 0 && u <= limits::maxVelocity)) {
+        throw up.error(key, "gives the inflow velocity U1 = " + str(u) + " m/s over the depth " +
+                                str(h1) + " m, outside the range 0 .. " +
+                                str(limits::maxVelocity) + " m/s");
+    }
+    return u;
+}
+
+/// A jump needs a supercritical inflow: Fr1 > 1, else the error names the entry given.
+void checkSupercritical(const Dictionary& up, UpstreamGiven given, Scalar h1, Scalar u1,
+                        Scalar g) {
+    const std::string key = upstreamKeyword(given);
+    const Scalar critical = std::sqrt(g * h1); // the speed at Fr1 = 1
+    if (given == UpstreamGiven::froude) {
+        const Scalar fr = up.get<Scalar>(key);
+        if (!(fr > 1)) {
+            throw up.error(key, "must be greater than 1 (a supercritical inflow: no jump forms "
+                                "otherwise), found " + str(fr));
+        }
+        return;
+    }
+    const Scalar fr = froudeNumber(u1, h1, g);
+    if (fr > 1) {
+        return;
+    }
+    const std::string what =
+        given == UpstreamGiven::velocity
+            ? "U1 = " + str(u1) + " m/s"
+            : "q = " + str(up.get<Scalar>(key)) + " m2/s (U1 = " + str(u1) + " m/s)";
+    const std::string least = given == UpstreamGiven::velocity
+                                  ? "a velocity above sqrt(g h1) = " + str(critical) + " m/s"
+                                  : "a discharge above h1 sqrt(g h1) = " +
+                                        str(h1 * critical) + " m2/s";
+    throw up.error(key, what + " over the depth h1 = " + str(h1) + " m gives Fr1 = " + str(fr) +
+                            " <= 1: the inflow is subcritical and no jump can form; give " +
+                            least);
 }
 
 /// A depth must hold at least one lattice row: (0 + 0.5) dx < depth.
@@ -122,10 +201,12 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     c.nWallLayers = layers(d, "nWallLayers");
     in.lengthGiven = getGreaterThan(d, "length", 0.0);
 
+    const Scalar g = -in.g.y();
     const Dictionary& up = d.subDict("upstream");
-    up.checkKeys({"depth", "velocity"});
+    up.checkKeys({"depth", "velocity", "froude", "discharge"});
     c.upstream.depth = getGreaterThan(up, "depth", 0.0);
-    c.upstream.velocity = velocity(up, "velocity");
+    c.upstream.velocity = upstreamVelocity(d, up, c.upstream.depth, g, in.upstreamGiven);
+    const std::string upKey = upstreamKeyword(in.upstreamGiven); // the entry that set U1
     const Dictionary down = d.subDictOrEmpty("downstream");
     down.checkKeys({"depth", "velocity"});
     in.downstreamDepthGiven = down.found("depth");
@@ -142,7 +223,8 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     const Dictionary outflow = d.subDictOrEmpty("outflow");
     outflow.checkKeys({"layers"});
     c.outflowLayers = layers(outflow, "layers");
-    if (d.found("height")) {
+    in.heightGiven = d.found("height");
+    if (in.heightGiven) {
         in.channelHeight = getGreaterThan(d, "height", 0.0);
     }
 
@@ -166,27 +248,28 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     } else {
         checkCount(c.upstream.depth, up, "depth");
     }
+    // Refused before Belanger's depth (which a subcritical Fr1 would make below h1).
+    checkSupercritical(up, in.upstreamGiven, c.upstream.depth, c.upstream.velocity, g);
 
-    const Scalar g = -in.g.y();
     if (!in.downstreamDepthGiven) {
         c.downstream.depth = belangerDepth(c.upstream.depth, c.upstream.velocity, g);
         if (!(std::isfinite(c.downstream.depth) && c.downstream.depth > 0.5 * dx)) {
-            throw up.error("velocity",
-                           str(c.upstream.velocity) + " m/s over the depth " +
+            throw up.error(upKey,
+                           "U1 = " + str(c.upstream.velocity) + " m/s over the depth " +
                                str(c.upstream.depth) + " m gives a downstream (Belanger) depth "
                                "of " + str(c.downstream.depth) + " m, which holds no particle "
                                "row at dx = " + str(dx) + " (upstream Froude number " +
                                str(froudeNumber(c.upstream.velocity, c.upstream.depth, g)) +
                                "); give downstream { depth ...; }");
         }
-        checkCount(std::max(c.upstream.depth, c.downstream.depth), up, "velocity");
+        checkCount(std::max(c.upstream.depth, c.downstream.depth), up, upKey);
     }
     if (!in.downstreamVelocityGiven) {
         c.downstream.velocity = c.upstream.depth * c.upstream.velocity / c.downstream.depth;
         if (!(std::isfinite(c.downstream.velocity) &&
               c.downstream.velocity <= limits::maxVelocity)) {
             throw (in.downstreamDepthGiven ? down : up)
-                .error(in.downstreamDepthGiven ? "depth" : "velocity",
+                .error(in.downstreamDepthGiven ? "depth" : upKey,
                        "the downstream velocity by continuity h1 U1 / h2 = " +
                            str(c.downstream.velocity) + " m/s is outside the range 0 .. " +
                            str(limits::maxVelocity) + " m/s");
@@ -203,21 +286,23 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     checkRows(in.downstreamDepthGiven ? down : d, in.downstreamDepthGiven ? "depth" : "upstream",
               c.downstream.depth, dx);
 
-    const Scalar hMax = std::max(c.upstream.depth, c.downstream.depth);
-    if (d.found("height")) {
+    if (in.heightGiven) {
+        const std::string noHeightHint =
+            " (or leave height out: the default is 3 max(h1, h2) or the upstream head)";
         if (c.upstream.depth >= in.channelHeight) {
             throw up.error("depth", "upstream depth " + str(c.upstream.depth) +
                                         " must be below the channel height " +
-                                        str(in.channelHeight));
+                                        str(in.channelHeight) + noHeightHint);
         }
         if (c.downstream.depth >= in.channelHeight) {
             throw (in.downstreamDepthGiven ? down : d)
                 .error(in.downstreamDepthGiven ? "depth" : "height",
                        "downstream depth " + str(c.downstream.depth) +
-                           " must be below the channel height " + str(in.channelHeight));
+                           " must be below the channel height " + str(in.channelHeight) +
+                           noHeightHint);
         }
     } else {
-        in.channelHeight = 3 * hMax;
+        in.channelHeight = defaultChannelHeight(c, g);
     }
 
     c.jumpPosition = d.found("jumpPosition") ? d.get<Scalar>("jumpPosition") : 0.5 * c.length;
@@ -225,16 +310,16 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
         throw d.error("jumpPosition", "must lie inside the flume (0, " + str(c.length) +
                                           "), found " + str(c.jumpPosition));
     }
-    if (d.found("height")) {
-        checkCells(channelDomain(c, in.channelHeight), in.h(), d, "height", in.channelHeight);
-    }
+    // The cells are checked for a default height too, naming what set it: the depths
+    // (3 max(h1, h2)) or the inflow speed (the head E1 = h1 + U1^2 / 2g of a fast jet).
+    const Scalar head = c.upstream.depth + c.upstream.velocity * c.upstream.velocity / (2 * g);
+    const bool headSetsTop =
+        !in.heightGiven && head > 3 * std::max(c.upstream.depth, c.downstream.depth);
+    checkCells(channelDomain(c, in.channelHeight), in.h(), in.heightGiven ? d : up,
+               in.heightGiven ? "height" : (headSetsTop ? upKey : std::string("depth")),
+               in.channelHeight);
 
     in.waveSpeed = channelWaveSpeed(c.upstream, c.downstream, g);
-    const Scalar fr1 = froudeNumber(c.upstream.velocity, c.upstream.depth, g);
-    if (fr1 <= 1) {
-        in.warnings.push_back("upstream Froude number " + str(fr1) +
-                              " <= 1: the inflow is not supercritical, no jump can form");
-    }
 }
 
 void parseTank(const Dictionary& d, CaseGeometry& in) {
@@ -384,6 +469,18 @@ void readCaseGeometry(const Dictionary& gen, const Dictionary& phys,
     HydrostaticParams fluid{in.rho0, -in.g.y(), in.c0};
     in.channel.fluid = fluid;
     in.tank.fluid = fluid;
+}
+
+const char* upstreamKeyword(UpstreamGiven g) {
+    switch (g) {
+    case UpstreamGiven::froude:
+        return "froude";
+    case UpstreamGiven::discharge:
+        return "discharge";
+    case UpstreamGiven::velocity:
+        break;
+    }
+    return "velocity";
 }
 
 ChannelHydraulics channelHydraulics(const CaseGeometry& in) {

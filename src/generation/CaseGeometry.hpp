@@ -16,12 +16,21 @@ namespace wcsph::generation {
 
 enum class CaseType { channel, tank };
 
+/// Which entry of the upstream sub-dictionary set the inflow speed: exactly one of
+/// velocity (U1), froude (Fr1 = U1 / sqrt(g h1)) or discharge (q = h1 U1, per unit width).
+enum class UpstreamGiven { velocity, froude, discharge };
+
+/// The keyword of an UpstreamGiven ("velocity", "froude", "discharge").
+const char* upstreamKeyword(UpstreamGiven g);
+
 struct CaseGeometry {
     CaseType type = CaseType::channel;
     ChannelSpec channel;      ///< type channel
     TankSpec tank;            ///< type tank
     Scalar channelHeight = 0; ///< channel top for the cell grid [m]
+    bool heightGiven = false; ///< false: defaultChannelHeight()
     Scalar lengthGiven = 0;   ///< length as written (before rounding to dx)
+    UpstreamGiven upstreamGiven = UpstreamGiven::velocity;
     bool downstreamDepthGiven = false;
     bool downstreamVelocityGiven = false;
 

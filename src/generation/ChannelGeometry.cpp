@@ -104,6 +104,13 @@ Scalar defaultWallHeight(const TankSpec& spec) {
     return std::ceil(1.5 * hMax / spec.dx - latticeTol) * spec.dx;
 }
 
+Scalar defaultChannelHeight(const ChannelSpec& s, Scalar g) {
+    const Scalar hMax = std::max(s.upstream.depth, s.downstream.depth);
+    const Scalar head = s.upstream.depth + s.upstream.velocity * s.upstream.velocity /
+                                               (2 * g);
+    return upToLattice(std::max(3 * hMax, head), s.dx);
+}
+
 ParticleSet generateChannel(const ChannelSpec& s) {
     checkCommon(s.dx, s.length, s.nWallLayers, s.fluid);
     require(s.upstream.depth > 0 && s.downstream.depth > 0, "depths must be positive");

@@ -50,6 +50,10 @@ Scalar channelWaveSpeed(const FlowState& up, const FlowState& down, Scalar g);
 Scalar tankWaveSpeed(Scalar depth, const std::optional<DamColumn>& column, Scalar g);
 /// 1.5 times the largest depth, rounded up to a whole number of dx.
 Scalar defaultWallHeight(const TankSpec& spec);
+/// The channel top when jumpGenerateDict gives no height: the larger of 3 max(h1, h2) and
+/// the upstream total head E1 = h1 + U1^2 / (2 g) (the highest a jet particle can rise
+/// unpushed), rounded up to a whole number of dx. doc/jumpGenerate.md says why.
+Scalar defaultChannelHeight(const ChannelSpec& spec, Scalar g);
 
 // ---- generators ----
 

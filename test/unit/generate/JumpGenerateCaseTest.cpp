@@ -123,7 +123,10 @@ TEST(JumpGenerateInput, errorsNameFileLineAndKeyword) {
     EXPECT_NE(errorOf(replaced(fullJump, "dx 0.001;", "dx 0;")).find("dx"), std::string::npos);
     EXPECT_NE(errorOf(replaced(fullJump, "velocity 0.589", "velocity -0.5")).find("velocity"),
               std::string::npos);
-    EXPECT_NE(errorOf(replaced(fullJump, "depth 0.01;", "depth 0.06;")).find("channel height"),
+    // h1 above the walls (at U1 = 1 m/s, Fr1 = 1.3: the inflow stays supercritical).
+    EXPECT_NE(errorOf(replaced(fullJump, "depth 0.01; velocity 0.589;",
+                               "depth 0.06; velocity 1.0;"))
+                  .find("channel height"),
               std::string::npos);
     EXPECT_NE(errorOf(replaced(fullJump, "jumpPosition 0.7", "jumpPosition 1.5"))
                   .find("jumpPosition"),
@@ -324,14 +327,16 @@ TEST(JumpGenerateLimits, physicalRanges) {
         EXPECT_NE(errorOf(g).find("c0: "), std::string::npos) << errorOf(g);
         EXPECT_NE(errorOf(g).find("is outside the range"), std::string::npos) << errorOf(g);
     }
-    // Velocities: above 200 m/s refused; a tiny upstream velocity names the velocity, not
-    // the derived depth.
+    // Velocities: above 200 m/s refused; a tiny upstream velocity names the velocity (a
+    // subcritical inflow), not the derived depth.
     const std::string fast = replaced(fullJump, "velocity 0.589;", "velocity 1e300;");
     EXPECT_NE(errorOf(fast).find("velocity: 1e+300 m/s is outside the range 0 .. 200 m/s"),
               std::string::npos)
         << errorOf(fast);
     const std::string slow = replaced(fullJump, "velocity 0.589;", "velocity 1e-300;");
-    EXPECT_NE(errorOf(slow).find("velocity: 1e-300 m/s over the depth"), std::string::npos)
+    EXPECT_NE(errorOf(slow).find("velocity: U1 = 1e-300 m/s over the depth h1 = 0.01 m gives "
+                                 "Fr1 = 3.19275e-300 <= 1"),
+              std::string::npos)
         << errorOf(slow);
     const std::string down = replaced(fullJump, "velocity 0.268;", "velocity 1e300;");
     EXPECT_NE(errorOf(down).find("velocity: 1e+300 m/s is outside"), std::string::npos);
@@ -360,4 +365,182 @@ TEST(JumpGenerateLimits, latticeCountsRefuseBeyondTheLimit) {
     EXPECT_THROW(generation::latticeColumns(3e7, 0.01), Error);
     EXPECT_THROW(generation::latticeRows(1e300, 0.01), Error);
     EXPECT_EQ(generation::latticeColumns(1e4, 0.01), 1000000);
+}
+
+// ---- the upstream state by the numbers engineers use (issue 11): depth plus exactly one of
+// velocity, froude, discharge; a subcritical inflow refused; height optional ----
+
+namespace {
+
+/// fullJump's channel with the upstream block 'upstream' (one entry per line, from line 8)
+/// and the downstream state from Belanger and continuity.
+std::string channelWith(const std::string& upstream, bool height = true) {
+    return std::string("\ntype channel;\ndx 0.002;\nlength 1.4;\n") +
+           (height ? "height 0.05;\n" : "\n") + "jumpPosition 0.7;\nupstream\n{\n" + upstream +
+           "}\ndownstream { }\n";
+}
+
+const double g = 9.81;
+
+} // namespace
+
+TEST(JumpGenerateUpstream, froudeGivesTheVelocity) {
+    const GenerateInput in = parse(channelWith("depth 0.01;\nfroude 1.88;\n"));
+    EXPECT_EQ(in.upstreamGiven, generation::UpstreamGiven::froude);
+    EXPECT_DOUBLE_EQ(in.channel.upstream.velocity, 1.88 * std::sqrt(g * 0.01));
+    const ChannelHydraulics hy = channelHydraulics(in);
+    EXPECT_NEAR(hy.fr1, 1.88, 1e-14);
+    // Belanger and continuity: the outlet holds the conjugate state exactly.
+    EXPECT_NEAR(in.channel.downstream.depth, 0.005 * (std::sqrt(1 + 8 * 1.88 * 1.88) - 1), 1e-15);
+    EXPECT_NEAR(hy.relativeDifference, 0, 1e-14);
+    // What the solver and jumpSample read carries the derived U1.
+    const Dictionary props =
+        Dictionary::parse(particlePropertiesText(in, generate(in)), "constant/particleProperties");
+    EXPECT_DOUBLE_EQ(props.subDict("inflow").get<double>("velocity"),
+                     in.channel.upstream.velocity);
+    EXPECT_DOUBLE_EQ(props.subDict("upstream").get<double>("velocity"),
+                     in.channel.upstream.velocity);
+    EXPECT_NEAR(props.get<double>("Fr1"), 1.88, 1e-14);
+    EXPECT_NE(summaryText(in, generate(in)).find("(from froude 1.88)"), std::string::npos);
+}
+
+TEST(JumpGenerateUpstream, dischargeGivesTheVelocity) {
+    const GenerateInput in = parse(channelWith("depth 0.01;\ndischarge 0.00589;\n"));
+    EXPECT_EQ(in.upstreamGiven, generation::UpstreamGiven::discharge);
+    EXPECT_DOUBLE_EQ(in.channel.upstream.velocity, 0.00589 / 0.01);
+    EXPECT_NEAR(in.channel.upstream.depth * in.channel.upstream.velocity, 0.00589, 1e-17);
+    EXPECT_NE(summaryText(in, generate(in)).find("(from discharge 0.00589 m2/s)"),
+              std::string::npos);
+}
+
+TEST(JumpGenerateUpstream, threeWaysGiveTheSameParticles) {
+    const double u1 = 0.589;
+    const GenerateInput byU = parse(channelWith("depth 0.01;\nvelocity 0.589;\n"));
+    const GenerateInput byFr =
+        parse(channelWith("depth 0.01;\nfroude " + formatNumber(u1 / std::sqrt(g * 0.01)) + ";\n"));
+    const GenerateInput byQ = parse(channelWith("depth 0.01;\ndischarge 0.00589;\n"));
+    const ParticleSet a = generate(byU);
+    for (const GenerateInput* in : {&byFr, &byQ}) {
+        const ParticleSet b = generate(*in);
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_NEAR(in->c0, byU.c0, 1e-12);
+        EXPECT_NEAR(in->channel.downstream.depth, byU.channel.downstream.depth, 1e-15);
+        double worst = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            worst = std::max({worst, (a.velocity[i] - b.velocity[i]).norm(),
+                              std::abs(a.rho[i] - b.rho[i]) / 1000,
+                              (a.position[i] - b.position[i]).norm()});
+        }
+        EXPECT_LT(worst, 1e-12);
+    }
+}
+
+TEST(JumpGenerateUpstream, noneOrTwoOfTheSpeedsIsAnError) {
+    // None: at the 'upstream' line (7).
+    EXPECT_NE(errorOf(channelWith("depth 0.01;\n"))
+                  .find("system/jumpGenerateDict:7: upstream: give the inflow speed with one of "
+                        "velocity (U1 [m/s]), froude"),
+              std::string::npos)
+        << errorOf(channelWith("depth 0.01;\n"));
+    // Two: at the later entry, naming the earlier one and its line.
+    const std::string two = errorOf(channelWith("depth 0.01;\nvelocity 0.589;\nfroude 2;\n"));
+    EXPECT_NE(two.find("system/jumpGenerateDict:11: froude: give only one of velocity, froude "
+                       "and discharge: velocity is given too (line 10)"),
+              std::string::npos)
+        << two;
+    const std::string reversed = errorOf(channelWith("depth 0.01;\ndischarge 0.006;\nvelocity 0.6;\n"));
+    EXPECT_NE(reversed.find(":11: velocity: give only one of velocity, froude and discharge: "
+                            "discharge is given too (line 10)"),
+              std::string::npos)
+        << reversed;
+    EXPECT_NE(errorOf(channelWith("depth 0.01;\nfroude 2;\ndischarge 0.006;\nvelocity 0.6;\n"))
+                  .find(":11: discharge: give only one"),
+              std::string::npos);
+    // A misspelt one is an unknown keyword, with the suggestion.
+    EXPECT_NE(errorOf(channelWith("depth 0.01;\nfroud 2;\n")).find("did you mean 'froude'"),
+              std::string::npos);
+}
+
+TEST(JumpGenerateUpstream, subcriticalInflowIsRefused) {
+    // froude at or below 1: line 10, whatever the depth.
+    for (const char* fr : {"1", "0.8"}) {
+        const std::string e = errorOf(channelWith(std::string("depth 0.01;\nfroude ") + fr + ";\n"));
+        EXPECT_NE(e.find(std::string("system/jumpGenerateDict:10: froude: must be greater than 1 "
+                                     "(a supercritical inflow: no jump forms otherwise), found ") +
+                         fr),
+                  std::string::npos)
+            << e;
+    }
+    EXPECT_NE(errorOf(channelWith("depth 0.01;\nfroude 0;\n"))
+                  .find("froude: must be greater than 0, found 0"),
+              std::string::npos);
+    // velocity below sqrt(g h1) = 0.313 m/s.
+    const std::string slow = errorOf(channelWith("depth 0.01;\nvelocity 0.3;\n"));
+    EXPECT_NE(slow.find(":10: velocity: U1 = 0.3 m/s over the depth h1 = 0.01 m gives Fr1 = "
+                        "0.957826 <= 1: the inflow is subcritical and no jump can form; give a "
+                        "velocity above sqrt(g h1) = 0.313209 m/s"),
+              std::string::npos)
+        << slow;
+    // discharge below h1 sqrt(g h1) = 0.00313 m2/s.
+    const std::string q = errorOf(channelWith("depth 0.01;\ndischarge 0.003;\n"));
+    EXPECT_NE(q.find(":10: discharge: q = 0.003 m2/s (U1 = 0.3 m/s) over the depth h1 = 0.01 m "
+                     "gives Fr1 = 0.957826 <= 1"),
+              std::string::npos)
+        << q;
+    EXPECT_NE(q.find("a discharge above h1 sqrt(g h1) = 0.00313209 m2/s"), std::string::npos);
+    // Just supercritical is accepted.
+    EXPECT_EQ(errorOf(channelWith("depth 0.01;\nfroude 1.01;\n")), "");
+}
+
+TEST(JumpGenerateUpstream, derivedVelocityHasTheVelocityRange) {
+    const std::string fr = errorOf(channelWith("depth 0.01;\nfroude 1e300;\n"));
+    EXPECT_NE(fr.find(":10: froude: gives the inflow velocity U1 = 3.13209e+299 m/s over the "
+                      "depth 0.01 m, outside the range 0 .. 200 m/s"),
+              std::string::npos)
+        << fr;
+    EXPECT_NE(errorOf(channelWith("depth 0.01;\ndischarge 1e300;\n"))
+                  .find(":10: discharge: gives the inflow velocity U1 = 1e+302 m/s"),
+              std::string::npos);
+    EXPECT_NE(errorOf(channelWith("depth 0.01;\ndischarge -0.01;\n"))
+                  .find(":10: discharge: must be greater than 0, found -0.01"),
+              std::string::npos);
+}
+
+TEST(JumpGenerateUpstream, defaultHeightFromTheDeeperStateOrTheHead) {
+    // Fr1 = 6: h2 = 8 h1 = 0.08 m; 3 h2 = 0.24 m above the head h1 (1 + Fr1^2 / 2) = 0.19 m.
+    const GenerateInput six = parse(channelWith("depth 0.01;\nfroude 6;\n", false));
+    EXPECT_FALSE(six.heightGiven);
+    EXPECT_NEAR(six.channel.downstream.depth, 0.08, 1e-15);
+    EXPECT_NEAR(six.channelHeight, 0.24, 1e-12);
+    EXPECT_NEAR(generation::channelDomain(six.channel, six.channelHeight).max.y(), 0.24, 1e-12);
+    EXPECT_NE(summaryText(six, generate(six)).find("height 0.24 m (default:"), std::string::npos);
+    // Fr1 = 8: the head 33 h1 = 0.33 m is above 3 h2 = 0.3246 m; rounded up to dx = 2 mm.
+    const GenerateInput eight = parse(channelWith("depth 0.01;\nfroude 8;\n", false));
+    EXPECT_NEAR(eight.channelHeight, 0.33, 1e-12);
+    // Both above every depth and the undular first-crest bound h1 Fr1^2 (Fr1 = 1.2).
+    const GenerateInput undular = parse(channelWith("depth 0.01;\nfroude 1.2;\n", false));
+    EXPECT_GT(undular.channelHeight, 0.01 * 1.2 * 1.2);
+    EXPECT_GE(undular.channelHeight, 3 * undular.channel.downstream.depth);
+    // A height given is kept, and a conjugate depth above it is refused with the hint.
+    EXPECT_NEAR(parse(channelWith("depth 0.01;\nfroude 2;\n")).channelHeight, 0.05, 1e-15);
+    const std::string low = errorOf(channelWith("depth 0.01;\nfroude 6;\n"));
+    EXPECT_NE(low.find(":5: height: downstream depth 0.08 must be below the channel height 0.05 "
+                       "(or leave height out"),
+              std::string::npos)
+        << low;
+}
+
+TEST(JumpGenerateUpstream, sweepRangeGeneratesWithoutWarnings) {
+    for (double fr : {1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0}) {
+        const GenerateInput in =
+            parse(channelWith("depth 0.01;\nfroude " + formatNumber(fr) + ";\n", false));
+        const ParticleSet ps = generate(in);
+        EXPECT_EQ(summaryText(in, ps).find("Warning"), std::string::npos) << fr;
+        const generation::Box box = generation::channelDomain(in.channel, in.channelHeight);
+        for (const Vector2& x : ps.position) {
+            ASSERT_LT(x.y(), box.max.y()) << fr;
+        }
+        // c0 = 10 (U1 + sqrt(g h1)): the upstream wave speed is the larger for every Fr1 here.
+        EXPECT_NEAR(in.c0, 10 * (fr + 1) * std::sqrt(g * 0.01), 1e-12) << fr;
+    }
 }

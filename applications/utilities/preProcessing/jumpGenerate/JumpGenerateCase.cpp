@@ -183,9 +183,16 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps) {
     if (channel) {
         const auto& c = in.channel;
         os << "Channel: length " << c.length << " m, jumpPosition " << c.jumpPosition
-           << " m, height " << in.channelHeight << " m\n"
+           << " m, height " << in.channelHeight << " m"
+           << (in.heightGiven ? "" : " (default: max(3 max(h1, h2), h1 + U1^2/2g))") << "\n"
            << "    upstream   depth " << c.upstream.depth << " m, velocity " << c.upstream.velocity
-           << " m/s\n"
+           << " m/s";
+        if (in.upstreamGiven == generation::UpstreamGiven::froude) {
+            os << " (from froude " << channelHydraulics(in).fr1 << ")";
+        } else if (in.upstreamGiven == generation::UpstreamGiven::discharge) {
+            os << " (from discharge " << c.upstream.depth * c.upstream.velocity << " m2/s)";
+        }
+        os << "\n"
            << "    downstream depth " << c.downstream.depth << " m"
            << (in.downstreamDepthGiven ? "" : " (Belanger)") << ", velocity "
            << c.downstream.velocity << " m/s"
