@@ -3,6 +3,11 @@
 
 set(tutorials ${PROJECT_SOURCE_DIR}/tutorials)
 
+# etc/RunFunctions on its own: the dictionary reader and the wall-time estimate (no binary).
+add_test(NAME case.runFunctions
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctions.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(case.runFunctions PROPERTIES LABELS "case;unit" TIMEOUT 60)
+
 if(TARGET jumpGenerate)
     foreach(case hydraulicJump/fullJump hydraulicJump/undularJump validation/hydrostaticTank
                  validation/wetDamBreak)

@@ -11,7 +11,7 @@ tutorial="${3:?tutorial folder}"
 testDx="${4:?dx of -test}"
 
 mkdir -p "$tmpDir/project/etc" "$tmpDir/project/bin"
-cp "$project/etc/bashrc" "$project/etc/RunFunctions" "$tmpDir/project/etc/"
+cp "$project/etc/bashrc" "$project/etc/RunFunctions" "$project/etc/throughput" "$tmpDir/project/etc/"
 ln -s "$(readlink -f "$jumpGenerate")" "$tmpDir/project/bin/jumpGenerate"
 export WCSPH_PROJECT_DIR="$tmpDir/project"
 export PATH="/usr/bin:/bin"
@@ -24,7 +24,9 @@ if ! "$c/Allrun" -test > "$tmpDir/allrun.log" 2>&1; then
     cat "$tmpDir/allrun.log"
     fail "Allrun -test failed"
 fi
-grep -q 'Expected wall time' "$tmpDir/allrun.log" || fail "no expected wall time printed"
+fluid="$(awk '/^particles/,/}/ { if ($1 == "fluid") { sub(/;/, "", $2); print $2 } }' "$c/constant/particleProperties")"
+grep -Eq "^expected wall time: about [0-9.]+ (s|min|h|days) \($fluid particles, [0-9]+ steps, measured " \
+    "$tmpDir/allrun.log" || { cat "$tmpDir/allrun.log"; fail "no expected wall time printed"; }
 grep -q 'not built yet' "$tmpDir/allrun.log" ||
     { cat "$tmpDir/allrun.log"; fail "no 'not built yet' note"; }
 checkGenerated "$c" "$c/log.jumpGenerate"

@@ -13,7 +13,7 @@ trap 'rm -rf "$tmpDir"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 mkdir -p "$tmpDir/project/etc" "$tmpDir/project/bin"
-cp "$project/etc/bashrc" "$project/etc/RunFunctions" "$tmpDir/project/etc/"
+cp "$project/etc/bashrc" "$project/etc/RunFunctions" "$project/etc/throughput" "$tmpDir/project/etc/"
 for b in "$1" "$2" "$3" "$4"; do
     ln -s "$(readlink -f "$b")" "$tmpDir/project/bin/$(basename "$b")"
 done
