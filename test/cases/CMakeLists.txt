@@ -3,10 +3,15 @@
 
 set(tutorials ${PROJECT_SOURCE_DIR}/tutorials)
 
-# etc/RunFunctions on its own: the dictionary reader and the wall-time estimate (no binary).
+# etc/RunFunctions on its own: the dictionary reader and the wall-time estimate; the Froude
+# sweep's summary step on hand-made reportValues.dat files, its plots, its sweepDict errors
+# (no binary).
 add_test(NAME case.runFunctions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctions.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(case.runFunctions PROPERTIES LABELS "case;unit" TIMEOUT 60)
+add_test(NAME case.froudeSweepSummary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/froudeSweepSummary.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(case.runFunctions case.froudeSweepSummary PROPERTIES LABELS "case;unit"
+                     TIMEOUT 60)
 
 if(TARGET jumpGenerate)
     foreach(case hydraulicJump/fullJump hydraulicJump/undularJump validation/hydrostaticTank
@@ -52,6 +57,12 @@ if(TARGET wcsphFoam AND TARGET jumpSample AND TARGET particlesToVTK)
     endforeach()
     set_tests_properties(tutorial.hydrostaticTank tutorial.fullJump tutorial.undularJump
                          tutorial.wetDamBreak PROPERTIES LABELS "case;tutorial" TIMEOUT 600)
+    # The Froude sweep: two coarse, short cases run side by side (Allrun -test).
+    add_test(NAME tutorial.froudeSweep
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFroudeSweep.sh ${PROJECT_SOURCE_DIR}
+                     ${tutorials}/hydraulicJump/froudeSweep $<TARGET_FILE:jumpGenerate>
+                     $<TARGET_FILE:wcsphFoam> $<TARGET_FILE:jumpSample>)
+    set_tests_properties(tutorial.froudeSweep PROPERTIES LABELS "case;tutorial" TIMEOUT 600)
 endif()
 
 # Reliability (issue 6): the broken-input corpus (one test per case folder of test/broken/

@@ -89,6 +89,7 @@ sed -i '/^maxCo/d' "$c/system/controlDict"
 # startFrom latestTime continues from the newest time folder: half of the run is left.
 mkdir "$c/0.5" "$c/0.25"
 expect "latestTime" "$(wallTimeSeconds "$c")" "7 1000 13333 2e6 2 1"
+expect "-all: the whole run" "$(wallTimeSeconds -all "$c")" "13 1000 26667 2e6 2 1"
 sed -i 's/latestTime/firstTime/' "$c/system/controlDict"
 expect "firstTime" "$(wallTimeSeconds "$c")" "13 1000 26667 2e6 2 1"
 sed -i 's/firstTime/startTime/' "$c/system/controlDict"
