@@ -89,7 +89,7 @@ check() { # CASE COLUMN EXPECTED
     [ "$(cell "$1" "$2")" = "$3" ] || fail "$1 $2: got '$(cell "$1" "$2")', expected '$3'"
 }
 check Fr2.00 Fr1 2
-check Fr2.00 status done
+check Fr2.00 status "done"
 check Fr2.00 fluid 5000
 check Fr2.00 steps 270640
 check Fr2.00 wallTime 812.3
@@ -106,7 +106,7 @@ check Fr2.00 Y 2.35294                    # 0.024 / 0.0102
 check Fr2.00 YBelanger 2.31659            # at the measured Fr1 = 1.96
 check Fr2.00 LrLevelOverH1 4.01961
 check Fr2.00 LrVelocityOverH1 4
-check Fr4.00 status done
+check Fr4.00 status "done"
 check Fr4.00 Fr1Measured nan
 check Fr4.00 YBelanger nan
 check Fr4.00 Y 5.2
