@@ -78,6 +78,20 @@ fi
 [ "$(grep -c 'finished before, skipped' "$tmpDir/allrun2.log")" = 2 ] ||
     { cat "$tmpDir/allrun2.log"; fail "second Allrun did not skip both cases"; }
 
+# An interrupted solver run (no final End, the last time folder missing, no report):
+# the sweep reruns that case only, continuing from the latest time, and samples it again.
+c="$s/Fr2.00"
+sed -i '/^End$/d' "$c/log.wcsphFoam"
+rm -rf "$c/0.1" "$c/postProcessing/jumpSample/report.dat"
+"$s/Allrun" -test > "$tmpDir/allrun3.log" 2>&1 || { cat "$tmpDir/allrun3.log"; fail "third Allrun failed"; }
+grep -q 'Fr4.00: finished before, skipped' "$tmpDir/allrun3.log" || fail "Fr4.00 was rerun"
+grep -q 'Fr2.00: done' "$tmpDir/allrun3.log" || { cat "$tmpDir/allrun3.log"; fail "Fr2.00 not rerun"; }
+compgen -G "$c/log.wcsphFoam.interrupted.*" > /dev/null || fail "the interrupted log was not kept"
+tail -5 "$c/log.wcsphFoam" | grep -qx End || fail "the continued run did not end"
+grep -q "Starting time loop\|^Time = 0.1$" "$c/log.wcsphFoam" || { tail -30 "$c/log.wcsphFoam"; fail "no time 0.1"; }
+grep -q "^Time = 0.05$" "$c/log.wcsphFoam" && fail "the continued run started again from 0"
+[ -d "$c/0.1" ] && [ -f "$c/postProcessing/jumpSample/report.dat" ] || fail "Fr2.00 not resampled"
+
 # Allclean: the sweep's cases and outputs go, a folder the user made stays.
 mkdir "$s/Fr9.99-mine"
 "$s/Allclean" > /dev/null 2>&1 || fail "Allclean failed"
