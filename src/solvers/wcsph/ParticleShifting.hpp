@@ -52,11 +52,12 @@ template <class Kernel> struct ParticleShifting {
                 cells, Vector2(xi, yi), xi, yi, pos, Kl.support2(),
                 [&](std::uint32_t j, T rx, T ry, T r2, auto in) __attribute__((always_inline)) {
                     const T Vj = simd::load<T>(V + j);
-                    const T WV = simd::keep(Kl.WIn(r2) * Vj, in);
-                    const T FV = simd::keep(Kl.FIn(r2) * Vj, in);
-                    // 1/(W(dx) V_j) for lanes in the support, 0 elsewhere (WV is 0 there).
-                    const T invWdxV = simd::keep(invWdx / Vj, in);
-                    sph::shiftingPair(rx, ry, WV, FV, invWdxV, R, s);
+                    T Wk, Fk;
+                    Kl.WFIn(r2, Wk, Fk);
+                    const T WV = simd::keep(Wk * Vj, in);
+                    const T FV = simd::keep(Fk * Vj, in);
+                    const T q = simd::keep(Wk * invWdx, in);
+                    sph::shiftingPair(rx, ry, WV, FV, q, R, s);
                 });
             sums[i] = sph::laneSums(s);
             sums[i].gamma += selfW0 * V[i];

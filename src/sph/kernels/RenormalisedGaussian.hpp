@@ -56,6 +56,18 @@ public:
     template <class T> [[gnu::always_inline]] T FIn(T r2) const {
         return expNonPositive(r2 * -invH2_) * fNorm_;
     }
+    /// W and F together from one exponential (the shifting sums need both): the same
+    /// arithmetic as WIn and FIn, so the same bits.
+    template <class T> [[gnu::always_inline]] void WFIn(T r2, T& w, T& f) const {
+        const T e = expNonPositive(r2 * -invH2_);
+        const T ws = e - shift_;
+        if constexpr (std::is_same_v<T, double>) {
+            w = ws > 0 ? norm_ * ws : 0.0;
+        } else {
+            w = simd::maxOf(ws, T{}) * norm_;
+        }
+        f = e * fNorm_;
+    }
 
 private:
     double invH2_, norm_, shift_, fNorm_;

@@ -52,6 +52,15 @@ public:
         a = a > 0.0 ? a : T{};
         return a * a * a * (-5.0 * alpha_ * invH_ * invH_);
     }
+    /// W and F together, sharing the square root (the same arithmetic as WIn and FIn).
+    template <class T> [[gnu::always_inline]] void WFIn(T r2, T& w, T& f) const {
+        const T q = sqrtLanes(r2) * invH_;
+        T a = 1.0 - 0.5 * q;
+        a = a > 0.0 ? a : T{};
+        const T a2 = a * a;
+        w = a2 * a2 * (2.0 * q + 1.0) * alpha_;
+        f = a * a * a * (-5.0 * alpha_ * invH_ * invH_);
+    }
 
 private:
     template <class T> [[gnu::always_inline]] static T sqrtLanes(T r2) {

@@ -47,12 +47,12 @@ template <class T = Scalar> struct ShiftingSums {
     T gamma{};    ///< SUM W V_j (without the particle itself)
 };
 
-/// Adds neighbour j: WV = W(r_ij) V_j and FV = F(r_ij) V_j (grad_i W_ij V_j = rIJ FV), both
-/// already zero on lanes outside the support; invWdxV = 1 / (W(dx) V_j).
+/// Adds neighbour j: WV = W(r_ij) V_j and FV = F(r_ij) V_j (grad_i W_ij V_j = rIJ FV), and
+/// q = W(r_ij) / W(dx), all already zero on lanes outside the support. (q from W itself, not
+/// from WV / V_j: a division per pair cost more than the rest of the pair.)
 template <class S, class T>
-[[gnu::always_inline]] inline void shiftingPair(T rx, T ry, T WV, T FV, T invWdxV, S R,
+[[gnu::always_inline]] inline void shiftingPair(T rx, T ry, T WV, T FV, T q, S R,
                                                 ShiftingSums<T>& s) {
-    const T q = WV * invWdxV; // W_ij / W(dx)
     const T q2 = q * q;
     const T f = S(1) + R * q2 * q2;
     const T gx = rx * FV;

@@ -336,3 +336,28 @@ TEST(KernelFast, InSupportFormsMatch) {
         EXPECT_NEAR(w.FIn(r2w), w.F(r2w), 1e-13 * std::abs(w.F(1e-12)));
     }
 }
+
+// The shared form (one exponential or square root for both) gives the same bits as WIn and
+// FIn, inside the support and beyond it (where both are 0), in double and in the vectors.
+TEST(KernelFast, SharedFormMatchesBitwise) {
+    namespace simd = wcsph::kernels::simd;
+    const RenormalisedGaussian g(0.0013);
+    const wcsph::kernels::WendlandC2 w(0.002);
+    auto check = [](const auto& K) {
+        for (int i = 0; i < 1200; ++i) {
+            const double r2 = K.support2() * i / 1000.0;
+            double W = -1, F = -1;
+            K.WFIn(r2, W, F);
+            EXPECT_EQ(W, K.WIn(r2)) << i;
+            EXPECT_EQ(F, K.FIn(r2)) << i;
+            using V = simd::Vd<4>;
+            const V r2v = V{} + r2;
+            V Wv, Fv;
+            K.WFIn(r2v, Wv, Fv);
+            EXPECT_EQ(simd::sum(Wv), simd::sum(K.WIn(r2v))) << i;
+            EXPECT_EQ(simd::sum(Fv), simd::sum(K.FIn(r2v))) << i;
+        }
+    };
+    check(g);
+    check(w);
+}

@@ -24,7 +24,7 @@ sph::ShiftingSums<double> sumsAt(const Vector2& xi, const std::vector<Vector2>& 
         const Vector2 r = xi - xj;
         const double r2 = r.squaredNorm();
         if (r2 > 0 && r2 < K.support2()) {
-            sph::shiftingPair(r.x(), r.y(), K.W(r2) * V, K.F(r2) * V, invWdx / V, 0.2, s);
+            sph::shiftingPair(r.x(), r.y(), K.W(r2) * V, K.F(r2) * V, K.W(r2) * invWdx, 0.2, s);
         }
     }
     return s;
@@ -76,9 +76,9 @@ TEST(Shifting, AntiClumpingStrengthensTheCloseRange) {
     const kernels::RenormalisedGaussian K(4.0 / 3.0 * dx);
     const double r = 0.5 * dx, r2 = r * r, V = dx * dx;
     sph::ShiftingSums<double> with, without;
-    const double invWdxV = 1.0 / (K.W(dx * dx) * V);
-    sph::shiftingPair(r, 0.0, K.W(r2) * V, K.F(r2) * V, invWdxV, 0.2, with);
-    sph::shiftingPair(r, 0.0, K.W(r2) * V, K.F(r2) * V, invWdxV, 0.0, without);
+    const double q = K.W(r2) / K.W(dx * dx);
+    sph::shiftingPair(r, 0.0, K.W(r2) * V, K.F(r2) * V, q, 0.2, with);
+    sph::shiftingPair(r, 0.0, K.W(r2) * V, K.F(r2) * V, q, 0.0, without);
     EXPECT_LT(with.gx, without.gx); // both negative (grad W points to the neighbour)
     EXPECT_EQ(with.cx, without.cx);
 }
