@@ -23,6 +23,9 @@ sph::ShiftingParams readShifting(const io::Dictionary& d) {
     d.checkKeys({"type", "coefficient", "antiClumping", "nearSurface", "surfaceBand",
                  "freeSurface", "maxShift"});
     sph::ShiftingParams s;
+    // Off unless asked for: with it the full jump's tailwater rises 4 % above Belanger's
+    // depth and the toe walks upstream (doc/validation.md, "Strong jets"), so the paper's
+    // scheme stays the default and strong jets turn it on.
     s.active = io::getEnumOrDefault<bool>(d, "type", {{"none", false}, {"sun2017", true}}, false);
     s.coefficient = io::getInRangeOrDefault(d, "coefficient", 0.0, 2.0, s.coefficient);
     s.antiClumping = io::getInRangeOrDefault(d, "antiClumping", 0.0, 1.0, s.antiClumping);
