@@ -109,12 +109,12 @@ void structureSections(const SampleSettings& s, const sampling::JumpResult& jr,
             "(Y-1)^3/(2Y(2+Fr1^2)), Y = h2/h1 measured, Fr1 of q inflow");
     r.value("exact, Belanger depths", st.headLossExactBelanger, "",
             "Y = Belanger h2 / h1, Fr1 imposed");
-    r.value("measured / exact (measured)", 100 * (st.headLossMeasured /
+    r.value("measured - exact (measured)", 100 * (st.headLossMeasured /
                                                  st.headLossExactMeasured - 1),
-            "%", "issue target: within 10 %");
-    r.value("measured / exact (Belanger)", 100 * (st.headLossMeasured /
+            "%", "relative difference; issue target: within 10 %");
+    r.value("measured - exact (Belanger)", 100 * (st.headLossMeasured /
                                                  st.headLossExactBelanger - 1),
-            "%", "issue target: within 15 %");
+            "%", "relative difference; issue target: within 15 %");
 
     const sampling::Oscillation& o = st.toe;
     r.section("Toe oscillation (window toe series, detrended by the drift line)");
