@@ -41,9 +41,11 @@ const std::vector<std::string>& topLevelKeys() {
 
 namespace {
 
-/// from/to of a range sub-dictionary, checked to be increasing.
+/// from/to of a range sub-dictionary, checked to be increasing and inside the flume
+/// [0, length]: a range past the outlet would average over no water and name x values the
+/// report never sampled.
 sampling::XRange range(const Dictionary& parent, const std::string& key,
-                       sampling::XRange deflt) {
+                       sampling::XRange deflt, Scalar length) {
     if (!parent.found(key)) {
         return deflt;
     }
@@ -58,6 +60,11 @@ sampling::XRange range(const Dictionary& parent, const std::string& key,
         throw d.error(d.found("to") ? "to" : "from", "the range must have to > from (from " +
                                                          showValue(r.from) + ", to " +
                                                          showValue(r.to) + ")");
+    }
+    if (r.from < 0 || r.to > length) {
+        throw d.error(r.from < 0 ? "from" : "to",
+                      "the range " + showValue(r.from) + " .. " + showValue(r.to) +
+                          " m leaves the flume 0 .. " + showValue(length) + " m");
     }
     return r;
 }
@@ -291,8 +298,8 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         // a jumpGenerateDict edit (h1, U1, L, dx, jumpPosition) needs no jumpSampleDict edit.
         const Scalar L = s.length;
         j.jumpPosition = props.getOrDefault<Scalar>("jumpPosition", 0.5 * L);
-        j.upstream = range(dict, "upstream", defaultUpstream(L, j.jumpPosition, j.h1));
-        j.downstream = range(dict, "downstream", defaultDownstream(L, j.jumpPosition, j.h2));
+        j.upstream = range(dict, "upstream", defaultUpstream(L, j.jumpPosition, j.h1), L);
+        j.downstream = range(dict, "downstream", defaultDownstream(L, j.jumpPosition, j.h2), L);
 
         const Dictionary discharge = dict.subDictOrEmpty("discharge");
         discharge.checkKeys({"inflow", "outflow", "width"});
