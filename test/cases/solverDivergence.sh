@@ -5,7 +5,7 @@
 # and the quantity; write the failing state into failed.<time>/ (complete, ascii, with a
 # 'reason' file); keep the last good time folder (complete, earlier than the failure); and
 # the case must still restart from that folder. Two triggers: the density band (default
-# 0.1) and, with the band opened to 5, a fluid particle crossing the bed (found by the
+# 0.2) and, with the band opened to 5, a fluid particle crossing the bed (found by the
 # periodic check, and with it off by the check before each write).
 #   solverDivergence.sh JUMPGENERATE WCSPHFOAM
 . "$(dirname "${BASH_SOURCE[0]}")/solverCommon.sh"

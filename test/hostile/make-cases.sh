@@ -388,10 +388,10 @@ mk wcsphFoam-massNegative wcsphFoam "tank ascii" \
 "0/particles/mass:156: particle 136 (id 136, fluid): mass -0.1 must be positive; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/mass \$i -0.1"
 mk wcsphFoam-rhoZero wcsphFoam "tank ascii" \
-"0/particles/rho:156: particle 136 (id 136, fluid): density 0 is outside rho0 (1 +/- 0.1) = 900 .. 1100; the run is not started" \
+"0/particles/rho:156: particle 136 (id 136, fluid): density 0 is outside rho0 (1 +/- 0.2) = 800 .. 1200; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/rho \$i 0"
 mk wcsphFoam-rhoNegative wcsphFoam "tank ascii" \
-"0/particles/rho:156: particle 136 (id 136, fluid): density -1000 is outside rho0 (1 +/- 0.1) = 900 .. 1100; the run is not started" \
+"0/particles/rho:156: particle 136 (id 136, fluid): density -1000 is outside rho0 (1 +/- 0.2) = 800 .. 1200; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/rho \$i -1000"
 mk wcsphFoam-rhoWallZero wcsphFoam "tank ascii" \
 "0/particles/rho:20: particle 0 (id 0, wall): density 0 must be positive; the run is not started" \
@@ -420,7 +420,7 @@ mk wcsphFoam-mirrorOutOfRange wcsphFoam "tank ascii" \
 "0/particles/mirror:20: particle 0 (id 0, wall): mirror point (1e+300, 1e+300) is outside the domain box" \
 "setAsciiValue 0/particles/mirror 0 '(1e300 1e300 0)'"
 mk wcsphFoam-denormalRho wcsphFoam "tank ascii" \
-"0/particles/rho:156: particle 136 (id 136, fluid): density 4.94066e-324 is outside rho0 (1 +/- 0.1) = 900 .. 1100; the run is not started" \
+"0/particles/rho:156: particle 136 (id 136, fluid): density 4.94066e-324 is outside rho0 (1 +/- 0.2) = 800 .. 1200; the run is not started" \
 "i=\$(firstIndexOfKind 0/particles 0); setAsciiValue 0/particles/rho \$i 4.9e-324"
 
 # ===================== wcsphFoam: 5. stale results =====================

@@ -17,11 +17,13 @@ namespace wcsph::solver {
 namespace {
 
 /// sphSchemes shifting { type none | sun2017; coefficient 0.2; antiClumping 0.2;
-/// nearSurface 0.9; surfaceBand 1.5; freeSurface 0.6; maxShift 0.1; }
+/// nearSurface 0.9; surfaceBand 1.5; freeSurface 0.6; maxShift 0.1; correctDensity yes;
+/// maxVolumeChange 0.01; allowTension no; }
 /// (sph/physics/ShiftingPair.hpp).
 sph::ShiftingParams readShifting(const io::Dictionary& d) {
     d.checkKeys({"type", "coefficient", "antiClumping", "nearSurface", "surfaceBand",
-                 "freeSurface", "maxShift"});
+                 "freeSurface", "maxShift", "correctDensity", "maxVolumeChange",
+                 "allowTension"});
     sph::ShiftingParams s;
     // Off unless asked for: with it the full jump's tailwater rises 4 % above Belanger's
     // depth and the toe walks upstream (doc/validation.md, "Strong jets"), so the paper's
@@ -33,6 +35,10 @@ sph::ShiftingParams readShifting(const io::Dictionary& d) {
     s.nearSurface = io::getInRangeOrDefault(d, "nearSurface", s.freeSurface, 1.0, s.nearSurface);
     s.surfaceBand = io::getInRangeOrDefault(d, "surfaceBand", 0.0, 3.0, s.surfaceBand);
     s.maxShift = io::getInRangeOrDefault(d, "maxShift", 0.0, 0.5, s.maxShift);
+    s.correctDensity = d.getOrDefault<bool>("correctDensity", s.correctDensity);
+    s.allowTension = d.getOrDefault<bool>("allowTension", s.allowTension);
+    s.maxVolumeChange =
+        io::getInRangeOrDefault(d, "maxVolumeChange", 0.0, 1.0, s.maxVolumeChange);
     return s;
 }
 
@@ -186,7 +192,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
         throw(inControl ? controlDict.error("maxCo", why) : schemes.error("cfl", why));
     }
     p.cfl = cfl;
-    p.densityBand = io::getPositiveOrDefault(schemes, "densityBand", 0.1);
+    p.densityBand = io::getPositiveOrDefault(schemes, "densityBand", p.densityBand);
     if (p.densityBand > limits::maxDensityBand) {
         throw schemes.error("densityBand", "must be in (0, " +
                                                showValue(limits::maxDensityBand) +

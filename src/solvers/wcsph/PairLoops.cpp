@@ -45,7 +45,8 @@ public:
     }
 
     void shifts(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
-                Scalar maxSpeed, std::vector<Vector2>& shift) const override {
+                Scalar maxSpeed, std::vector<Vector2>& shift,
+                std::vector<Scalar>& divergence) const override {
         const auto n = static_cast<std::ptrdiff_t>(a.size());
         shift.resize(a.size());
         shiftSums_.resize(a.size());
@@ -64,6 +65,27 @@ public:
                                     band * band,
                                     shift.data()};
         shiftBand_(body, n);
+        if (!shifting_.correctDensity) {
+            divergence.clear();
+            return;
+        }
+        // The shift as two padded arrays for the vector loads of the divergence pass.
+        shiftX_.assign(a.size() + PairArrays::padding, 0.0);
+        shiftY_.assign(a.size() + PairArrays::padding, 0.0);
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            shiftX_[i] = shift[i].x();
+            shiftY_[i] = shift[i].y();
+        }
+        divergence.resize(a.size());
+        const ShiftDivergence<Kernel> div{a,
+                                          cells,
+                                          kind,
+                                          K_,
+                                          shiftX_.data(),
+                                          shiftY_.data(),
+                                          shifting_.maxVolumeChange,
+                                          divergence.data()};
+        shiftDiv_(div, n);
     }
 
     Scalar support() const override { return K_.support(); }
@@ -79,8 +101,10 @@ private:
     Scalar h_, c0_, dx_;
     sph::NeighbourLoop<ParticleShifting<Kernel>> shiftSumLoop_;
     sph::NeighbourLoop<SurfaceBandShift> shiftBand_;
+    sph::NeighbourLoop<ShiftDivergence<Kernel>> shiftDiv_;
     /// Scratch of the shifting passes (per particle, reused between steps).
     mutable std::vector<sph::ShiftingSums<Scalar>> shiftSums_;
+    mutable std::vector<double> shiftX_, shiftY_;
 };
 
 } // namespace

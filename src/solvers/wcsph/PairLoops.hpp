@@ -27,9 +27,11 @@ public:
     virtual void walls(ParticleSet& ps, const PairArrays& a, const CellList& cells,
                        const std::vector<std::uint32_t>& walls) const = 0;
     /// The shift of every fluid particle (zero for the others) from the packed state 'a'
-    /// after the corrector; maxSpeed sets Ma in D = C Ma (2h)^2.
+    /// after the corrector; maxSpeed sets Ma in D = C Ma (2h)^2. With correctDensity,
+    /// 'divergence' gets div(shift) at every particle (0 but for fluid), else it is emptied.
     virtual void shifts(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
-                        Scalar maxSpeed, std::vector<Vector2>& shift) const = 0;
+                        Scalar maxSpeed, std::vector<Vector2>& shift,
+                        std::vector<Scalar>& divergence) const = 0;
     /// The kernel's support radius [m] and its square (with the kernel's widening).
     virtual Scalar support() const = 0;
     virtual Scalar support2() const = 0;

@@ -11,6 +11,7 @@
 #include "sph/neighbours/NeighbourLoop.hpp"
 #include "sph/physics/ShiftingPair.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <type_traits>
 
@@ -113,6 +114,63 @@ struct SurfaceBandShift {
             }
         }
         return false;
+    }
+};
+
+} // namespace wcsph::solvers
+
+namespace wcsph::solvers {
+
+/// Pass 3 (shifting { correctDensity yes; }): the divergence of the shift field at every
+/// fluid particle, div_i = SUM_j (dr_j - dr_i) . grad_i W_ij V_j, so that its density can
+/// follow the volume the shift gives it, rho_i (1 - div_i). Shifting moves particles but
+/// not their mass or density: where it spreads them (the rows under the free surface, the
+/// bed row pushed off the ghosts) the water would stand taller at the same mass and
+/// pressure, and the tailwater of the full jump rose by 4 % (doc/validation.md). The
+/// difference form is zero for a uniform shift, so moving a block of water rigidly changes
+/// no density. The wall ghosts count, as water that does not shift: a particle shifted onto
+/// the ghost lattice is compressed and pushed back. (Left out, as the mirror of the water,
+/// a Fr1 = 3 jump put a particle through the bed at 0.22 s.)
+/// dx, dy: the shift in two padded arrays (the vector loads read past a range).
+template <class Kernel> struct ShiftDivergence {
+    using Result = sph::NoResult;
+    static constexpr bool hasScalar = true;
+    static constexpr std::ptrdiff_t blockSize = 128;
+
+    const PairArrays& a; ///< the state the shifts were computed from
+    const CellList& cells;
+    const ParticleKind* kind;
+    Kernel K;
+    const double* dx; ///< shift x of every particle, padded [m]
+    const double* dy; ///< shift y [m]
+    Scalar maxDiv;    ///< |div_i| is clamped to this (ShiftingParams::maxVolumeChange)
+    Scalar* div;      ///< out: div_i (dimensionless), 0 for all but fluid particles
+
+    template <int W>
+    [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
+        using T = std::conditional_t<W == 1, double, kernels::simd::Vd<W>>;
+        namespace simd = kernels::simd;
+        const Kernel Kl = K;
+        const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+        const double* V = a.vol.data();
+        for (std::ptrdiff_t i = i0; i < i1; ++i) {
+            if (kind[i] != ParticleKind::fluid) {
+                div[i] = 0;
+                continue;
+            }
+            const double xi = a.x[i], yi = a.y[i];
+            const T dxi = T{} + dx[i], dyi = T{} + dy[i];
+            T s{};
+            sph::forEachCandidate<T, true>(
+                cells, Vector2(xi, yi), xi, yi, pos, Kl.support2(),
+                [&](std::uint32_t j, T rx, T ry, T r2, auto in) __attribute__((always_inline)) {
+                    const T FV = simd::keep(Kl.FIn(r2) * simd::load<T>(V + j), in);
+                    const T ddx = simd::load<T>(dx + j) - dxi;
+                    const T ddy = simd::load<T>(dy + j) - dyi;
+                    s += (ddx * rx + ddy * ry) * FV;
+                });
+            div[i] = std::clamp(simd::sum(s), -maxDiv, maxDiv);
+        }
     }
 };
 

@@ -25,7 +25,12 @@ struct SchemeParams {
     boundaries::WallSlip slip = boundaries::WallSlip::freeSlip;
     Vector2 lo = Vector2(-1, -1); ///< domain box (cell grid) [m]
     Vector2 hi = Vector2(1, 1);
-    Scalar densityBand = 0.1;    ///< |rho/rho0 - 1| above this stops the run
+    /// |rho/rho0 - 1| above this stops the run. 0.2, not 0.1: with c0 = 10 max(|U| + sqrt(g h))
+    /// the water-hammer compression of a head-on impact at closing speed dU is dU / c0, and
+    /// the roller of a strong jump throws particles back onto the jet at up to twice U1; a
+    /// Fr1 = 3 jump reached 1100 kg/m3 in one such particle (its neighbours 1020) and then
+    /// ran on (doc/validation.md, "Strong jets"). Real divergence passes 0.2 within steps.
+    Scalar densityBand = 0.2;
     Scalar skin = 0.1;           ///< Verlet skin of the cells, fraction of h
     Scalar minDeltaT = 0;        ///< a step below this stops the run (time step collapse)
     int wallCheckInterval = 50;  ///< steps between checks for fluid that crossed a wall

@@ -12,7 +12,7 @@ namespace wcsph::solvers {
 struct StateCheckParams {
     Vector2 lo, hi;       ///< domain box [m]
     Scalar rho0 = 1000;   ///< [kg/m3]
-    Scalar densityBand = 0.1; ///< |rho/rho0 - 1| above this fails (fluid)
+    Scalar densityBand = 0.2; ///< |rho/rho0 - 1| above this fails (fluid)
     Scalar dx = 0.001;    ///< particle spacing [m]
     Scalar support2 = 0;  ///< kernel support^2: the wall search radius [m2]
 };

@@ -149,9 +149,30 @@ void WcsphScheme::shiftParticles() {
     }
     const ScopedTimer timer(timers_.shifting);
     pairs_.pack(ps_);
-    loops_->shifts(pairs_, cells_, ps_.kind.data(), info_.maxSpeed, shift_);
+    loops_->shifts(pairs_, cells_, ps_.kind.data(), info_.maxSpeed, shift_, shiftDivergence_);
     for (std::size_t i = 0; i < ps_.size(); ++i) {
         ps_.position[i] += shift_[i];
+    }
+    // The density of the volume the shift gives each particle (and the pressure of it), so
+    // that spreading particles lowers their pressure instead of raising the free surface.
+    // A spread never takes a particle into tension (below rho0, or below its own density if
+    // already there): under tension the continuity equation is what pulls clumping particles
+    // apart again, by raising their density as they converge; shifting undoes the
+    // convergence, and a correction undoing the density rise as well left nothing to stop the
+    // tensile instability (a Fr1 = 3 jet blew up near the bed at 0.57 s and 0.90 s).
+    if (!shiftDivergence_.empty()) {
+        const Scalar rho0 = params_.eos.rho0;
+        for (std::size_t i = 0; i < ps_.size(); ++i) {
+            if (ps_.kind[i] == ParticleKind::fluid) {
+                const Scalar rho = ps_.rho[i];
+                Scalar r = rho * (1.0 - shiftDivergence_[i]);
+                if (r < rho && !params_.shifting.allowTension) {
+                    r = std::max(r, std::min(rho, rho0));
+                }
+                ps_.rho[i] = r;
+                ps_.p[i] = sph::pressure(r, params_.eos);
+            }
+        }
     }
 }
 

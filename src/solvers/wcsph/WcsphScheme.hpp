@@ -97,6 +97,7 @@ private:
     std::uint64_t steps_ = 0;
     std::size_t nFluid_ = 0;
     std::vector<Vector2> shift_; ///< particle shifting of the last step [m]
+    std::vector<Scalar> shiftDivergence_; ///< div of shift_ (correctDensity), else empty
     Scalar minWallDistance_ = std::numeric_limits<Scalar>::infinity();
     bool evaluated_ = false; ///< stableDeltaT ran, step may follow
 };

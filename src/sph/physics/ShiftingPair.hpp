@@ -38,6 +38,13 @@ struct ShiftingParams {
     Scalar surfaceBand = 1.5; ///< within this many dx of a surface particle: tangential only
     Scalar freeSurface = 0.6; ///< kernel sum below this: no shift
     Scalar maxShift = 0.1;    ///< largest shift of one step, in dx
+    /// The density follows the volume the shift gives a particle: rho_i (1 - div dr)
+    /// (solvers/wcsph/ParticleShifting.hpp, ShiftDivergence).
+    bool correctDensity = true;
+    /// The correction may take a particle into tension (below rho0); false: a spread stops
+    /// at rho0 (or at the particle's own density, if already below).
+    bool allowTension = false;
+    Scalar maxVolumeChange = 0.01; ///< largest |div dr| of one step (relative density change)
 };
 
 /// The sums of one particle over its neighbours, per lane (T = double or a simd vector).

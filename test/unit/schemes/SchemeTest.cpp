@@ -2,6 +2,7 @@
 #include "boundaries/walls/GhostWalls.hpp"
 #include "particles/CellList.hpp"
 #include "solvers/wcsph/PairLoops.hpp"
+#include "solvers/wcsph/ParticleShifting.hpp"
 #include "solvers/wcsph/WcsphScheme.hpp"
 #include "sph/physics/FluidPair.hpp"
 
@@ -170,7 +171,8 @@ TEST(WcsphScheme, ShiftingKeepsTheSurfaceRowsInTheWater) {
         PairArrays a;
         a.pack(ps);
         std::vector<Vector2> shift;
-        loops->shifts(a, cells, ps.kind.data(), 0.3 * p.eos.c0, shift);
+        std::vector<Scalar> div;
+        loops->shifts(a, cells, ps.kind.data(), 0.3 * p.eos.c0, shift, div);
         double topY = -1e9;
         for (std::size_t i = 0; i < ps.size(); ++i) {
             if (ps.kind[i] == ParticleKind::fluid) {
@@ -196,6 +198,62 @@ TEST(WcsphScheme, ShiftingKeepsTheSurfaceRowsInTheWater) {
     };
     EXPECT_LT(secondRowLift(1.5), 1e-12);
     EXPECT_GT(secondRowLift(0.0), 1e-6);
+}
+
+// The divergence pass of the density correction (solvers/wcsph/ParticleShifting.hpp) on the
+// coarse tank's lattice, for fields whose divergence is known: a uniform shift moves the
+// water rigidly and changes no density, zero to round-off everywhere (the free surface
+// included: the truncated kernel does not matter; next to the walls too: the ghosts, the
+// mirror of the water, are left out of the sum); a linear one, dr = e r, spreads it evenly,
+// div = 2 e in 2D, inside the water (more than a support from the surface and the walls; the
+// lattice sum of the Gaussian at h = 4/3 dx is exact to a few 1e-4).
+TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    const solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+    const kernels::RenormalisedGaussian K(p.h);
+    CellList cells(p.lo, p.hi, K.support() + p.skin * p.h);
+    cells.build(ps.position);
+    ps.permute(cells.order());
+    PairArrays a;
+    a.pack(ps);
+    const std::size_t n = ps.size();
+    std::vector<double> dx(n + PairArrays::padding, 0.0), dy(n + PairArrays::padding, 0.0);
+    std::vector<Scalar> div(n);
+    const sph::NeighbourLoop<solvers::ShiftDivergence<kernels::RenormalisedGaussian>> loop;
+    auto run = [&](auto field) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vector2 d = ps.kind[i] == ParticleKind::fluid ? field(ps.position[i])
+                                                                : Vector2::Zero();
+            dx[i] = d.x();
+            dy[i] = d.y();
+        }
+        const solvers::ShiftDivergence<kernels::RenormalisedGaussian> body{
+            a, cells, ps.kind.data(), K, dx.data(), dy.data(), 1.0, div.data()};
+        loop(body, static_cast<std::ptrdiff_t>(n));
+    };
+    const double e = 1e-3;
+    run([&](const Vector2&) { return Vector2(0.3 * e * t.dx, -0.2 * e * t.dx); });
+    for (std::size_t i = 0; i < n; ++i) {
+        if (ps.kind[i] != ParticleKind::fluid) {
+            EXPECT_EQ(div[i], 0.0);
+        } else {
+            EXPECT_NEAR(div[i], 0.0, 1e-15) << "particle " << i;
+        }
+    }
+    auto awayFromWalls = [&](const Vector2& r) {
+        return r.y() > 4 * t.dx && r.x() > 4 * t.dx && r.x() < t.length - 4 * t.dx;
+    };
+    run([&](const Vector2& r) { return Vector2(e * r); });
+    int inside = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vector2 r = ps.position[i];
+        if (ps.kind[i] == ParticleKind::fluid && awayFromWalls(r) && r.y() < t.depth - 4 * t.dx) {
+            EXPECT_NEAR(div[i] / (2 * e), 1.0, 1e-3) << "particle " << i;
+            ++inside;
+        }
+    }
+    EXPECT_GT(inside, 10);
 }
 
 namespace {
