@@ -55,7 +55,7 @@ diverge() {
     [ "$restart" = restart ] || return 0
     # The last good time is a valid restart point: with a sane c0 it runs on.
     setEntry "$c/constant/particleProperties" c0 7.0035705
-    setEntry "$c/system/sphSchemes" densityBand 0.1
+    setEntry "$c/system/sphSchemes" densityBand 0.2   # the default: the last good time is within it
     setEntry "$c/system/controlDict" endTime "$(awk -v t="$last" 'BEGIN { print t + 0.002 }')"
     solve "$c"
     grep -q "Reading particles from $last/particles" "$c/log.wcsphFoam" ||

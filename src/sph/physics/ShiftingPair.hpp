@@ -24,6 +24,11 @@
 /// alone cannot replace it: raised to 0.99 it also stripped the normal part from particles
 /// near the bed under a strong jet, whose sums dip with the very disorder the shift must
 /// repair (closest to the bed 0.20 dx against 0.36 dx at Fr1 = 3.5, doc/validation.md).
+///
+/// Shifting moves particles, not their mass or density, so where it spreads them the water
+/// stands taller at the same pressure (the full jump's tailwater rose 4 %). With
+/// correctDensity the density follows the volume the shift gives: rho_i (1 - div dr_i), the
+/// divergence a third pass (solvers/wcsph/ParticleShifting.hpp, ShiftDivergence).
 
 #include "core/Types.hpp"
 #include "sph/kernels/Simd.hpp"

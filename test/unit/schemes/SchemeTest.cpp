@@ -202,11 +202,12 @@ TEST(WcsphScheme, ShiftingKeepsTheSurfaceRowsInTheWater) {
 
 // The divergence pass of the density correction (solvers/wcsph/ParticleShifting.hpp) on the
 // coarse tank's lattice, for fields whose divergence is known: a uniform shift moves the
-// water rigidly and changes no density, zero to round-off everywhere (the free surface
-// included: the truncated kernel does not matter; next to the walls too: the ghosts, the
-// mirror of the water, are left out of the sum); a linear one, dr = e r, spreads it evenly,
-// div = 2 e in 2D, inside the water (more than a support from the surface and the walls; the
-// lattice sum of the Gaussian at h = 4/3 dx is exact to a few 1e-4).
+// water rigidly and changes no density (zero to round-off more than a support from the
+// walls, the free surface included: the truncated kernel does not matter); a linear one,
+// dr = e r, spreads it evenly, div = 2 e in 2D, inside the water (more than a support from
+// the surface and the walls; the lattice sum of the Gaussian at h = 4/3 dx is exact to a few
+// 1e-4). The wall ghosts count as water that does not shift, so a uniform shift down moves
+// the bed row onto them and compresses it.
 TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
     const generation::TankSpec t = coarseTank();
     ParticleSet ps = generation::generateTank(t);
@@ -234,16 +235,22 @@ TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
     };
     const double e = 1e-3;
     run([&](const Vector2&) { return Vector2(0.3 * e * t.dx, -0.2 * e * t.dx); });
-    for (std::size_t i = 0; i < n; ++i) {
-        if (ps.kind[i] != ParticleKind::fluid) {
-            EXPECT_EQ(div[i], 0.0);
-        } else {
-            EXPECT_NEAR(div[i], 0.0, 1e-15) << "particle " << i;
-        }
-    }
     auto awayFromWalls = [&](const Vector2& r) {
         return r.y() > 4 * t.dx && r.x() > 4 * t.dx && r.x() < t.length - 4 * t.dx;
     };
+    int compressed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vector2 r = ps.position[i];
+        if (ps.kind[i] != ParticleKind::fluid) {
+            EXPECT_EQ(div[i], 0.0);
+        } else if (awayFromWalls(r)) {
+            EXPECT_NEAR(div[i], 0.0, 1e-15) << "particle " << i;
+        } else if (r.y() < t.dx && r.x() > 4 * t.dx && r.x() < t.length - 4 * t.dx) {
+            EXPECT_LT(div[i], -1e-6) << "particle " << i;
+            ++compressed;
+        }
+    }
+    EXPECT_GT(compressed, 5);
     run([&](const Vector2& r) { return Vector2(e * r); });
     int inside = 0;
     for (std::size_t i = 0; i < n; ++i) {
