@@ -285,6 +285,19 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     checkRows(up, "depth", c.upstream.depth, dx);
     checkRows(in.downstreamDepthGiven ? down : d, in.downstreamDepthGiven ? "depth" : "upstream",
               c.downstream.depth, dx);
+    // The inflow buffer holds whole rows, so it imposes rows dx, not h1: at h1 / dx = 7.5 the
+    // full jump ran with h1 and the discharge 7 % off (doc/validation.md, "Convergence").
+    {
+        const Label rows1 = latticeRows(c.upstream.depth, dx);
+        const Scalar held = rows1 * dx;
+        if (std::abs(held - c.upstream.depth) > 1e-6 * c.upstream.depth) {
+            in.warnings.push_back(
+                "upstream depth " + str(c.upstream.depth) + " is not a whole number of dx = " +
+                str(dx) + ": the inflow holds " + std::to_string(rows1) + " rows, " +
+                str(held) + " m (" + str(100 * (held / c.upstream.depth - 1)) +
+                " %), and the discharge follows it; choose dx = h1 / n");
+        }
+    }
 
     if (in.heightGiven) {
         const std::string noHeightHint =

@@ -544,3 +544,20 @@ TEST(JumpGenerateUpstream, sweepRangeGeneratesWithoutWarnings) {
         EXPECT_NEAR(in.c0, 10 * (fr + 1) * std::sqrt(g * 0.01), 1e-12) << fr;
     }
 }
+
+// The inflow buffer holds whole rows: an upstream depth that is not a whole number of dx is
+// imposed as rows dx, and the user is told by how much (h1 / dx = 7.5 ran 6.7 % deep).
+TEST(JumpGenerateUpstream, depthOffTheLatticeIsWarned) {
+    auto warned = [](const GenerateInput& in) {
+        for (const std::string& w : in.warnings) {
+            if (w.find("upstream depth") != std::string::npos) {
+                return w;
+            }
+        }
+        return std::string();
+    };
+    EXPECT_EQ(warned(parse(channelWith("depth 0.01;\nfroude 1.88;\n"))), "");
+    const std::string w = warned(parse(channelWith("depth 0.011;\nfroude 1.88;\n")));
+    EXPECT_NE(w.find("not a whole number of dx = 0.002"), std::string::npos) << w;
+    EXPECT_NE(w.find("5 rows, 0.01 m (-9.09091 %)"), std::string::npos) << w;
+}
