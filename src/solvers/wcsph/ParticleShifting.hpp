@@ -117,10 +117,6 @@ struct SurfaceBandShift {
     }
 };
 
-} // namespace wcsph::solvers
-
-namespace wcsph::solvers {
-
 /// Pass 3 (shifting { correctDensity yes; }): the divergence of the shift field at every
 /// fluid particle, div_i = SUM_j (dr_j - dr_i) . grad_i W_ij V_j, so that its density can
 /// follow the volume the shift gives it, rho_i (1 - div_i). Shifting moves particles but

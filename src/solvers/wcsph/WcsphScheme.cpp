@@ -156,7 +156,7 @@ void WcsphScheme::shiftParticles() {
     // The density of the volume the shift gives each particle (and the pressure of it), so
     // that spreading particles lowers their pressure instead of raising the free surface.
     // A spread never takes a particle into tension (below rho0, or below its own density if
-    // already there): under tension the continuity equation is what pulls clumping particles
+    // already there): under tension the continuity equation is what pushes clumping particles
     // apart again, by raising their density as they converge; shifting undoes the
     // convergence, and a correction undoing the density rise as well left nothing to stop the
     // tensile instability (a Fr1 = 3 jet blew up near the bed at 0.57 s and 0.90 s).
