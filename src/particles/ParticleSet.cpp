@@ -62,7 +62,7 @@ void permuteField(std::vector<T>& field, const std::vector<std::uint32_t>& order
     const T* in = field.data();
     T* out = scratch.data();
     const std::uint32_t* o = order.data();
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > 4096)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         out[i] = in[o[i]];
     }
@@ -148,18 +148,63 @@ void PairArrays::pack(const ParticleSet& ps) {
         v->resize(n + padding);
         std::fill(v->begin() + static_cast<std::ptrdiff_t>(n), v->end(), 0.0);
     }
+    if (single) {
+        for (auto* v : {&fux, &fuy, &fdrho, &fp, &fvol, &fvolFluid}) {
+            v->resize(n + padding);
+            std::fill(v->begin() + static_cast<std::ptrdiff_t>(n), v->end(), 0.0f);
+        }
+    }
     const auto sn = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (sn > 20000)
+#pragma omp parallel for schedule(static) if (sn > 2048)
     for (std::ptrdiff_t i = 0; i < sn; ++i) {
         x[i] = ps.position[i].x();
         y[i] = ps.position[i].y();
         copyState(ps, static_cast<std::size_t>(i));
     }
+    if (single) {
+        packNonWall(ps);
+    }
+}
+
+void PairArrays::packNonWall(const ParticleSet& ps) {
+    const std::size_t n = ps.size();
+    NonWall& w = nonWall;
+    w.before.resize(n + 1);
+    std::uint32_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        w.before[i] = count;
+        count += ps.kind[i] != ParticleKind::wall;
+    }
+    w.before[n] = count;
+    const std::size_t m = count + padding;
+    for (auto* v : {&w.x, &w.y}) {
+        v->resize(m);
+        std::fill(v->begin() + count, v->end(), 0.0);
+    }
+    for (auto* v : {&w.ux, &w.uy, &w.drho, &w.p, &w.vol}) {
+        v->resize(m);
+        std::fill(v->begin() + count, v->end(), 0.0f);
+    }
+    const auto sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (sn > 4096)
+    for (std::ptrdiff_t i = 0; i < sn; ++i) {
+        if (ps.kind[i] == ParticleKind::wall) {
+            continue;
+        }
+        const std::uint32_t k = w.before[i];
+        w.x[k] = x[i];
+        w.y[k] = y[i];
+        w.ux[k] = fux[i];
+        w.uy[k] = fuy[i];
+        w.drho[k] = fdrho[i];
+        w.p[k] = fp[i];
+        w.vol[k] = fvol[i];
+    }
 }
 
 void PairArrays::repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which) {
     const auto sn = static_cast<std::ptrdiff_t>(which.size());
-#pragma omp parallel for schedule(static) if (sn > 20000)
+#pragma omp parallel for schedule(static) if (sn > 2048)
     for (std::ptrdiff_t w = 0; w < sn; ++w) {
         copyState(ps, which[w]);
     }
@@ -172,6 +217,14 @@ void PairArrays::copyState(const ParticleSet& ps, std::size_t i) {
     p[i] = ps.p[i];
     vol[i] = ps.mass[i] / ps.rho[i];
     volFluid[i] = ps.kind[i] == ParticleKind::wall ? 0.0 : vol[i];
+    if (single) {
+        fux[i] = static_cast<float>(ux[i]);
+        fuy[i] = static_cast<float>(uy[i]);
+        fdrho[i] = static_cast<float>(rho[i] - rhoRef);
+        fp[i] = static_cast<float>(p[i]);
+        fvol[i] = static_cast<float>(vol[i]);
+        fvolFluid[i] = static_cast<float>(volFluid[i]);
+    }
 }
 
 } // namespace wcsph

@@ -85,16 +85,42 @@ struct PairArrays {
     std::vector<double> vol;       ///< m / rho [m2]
     std::vector<double> volFluid;  ///< m / rho, 0 for wall particles (wall interpolation)
 
+    /// Single-precision copies for the float pair loops (sphSchemes pairPrecision single),
+    /// filled only when 'single' is set. The density is held as rho - rhoRef (rhoRef = rho0):
+    /// the pair terms need differences of density of 1e-3 rho0 and less, which float holds
+    /// to 6e-8 of the deviation but only to 6e-8 of rho0 (6e-5 kg/m3) of the density itself.
+    bool single = false;
+    double rhoRef = 1000;
+    std::vector<float> fux, fuy;       ///< velocity [m/s]
+    std::vector<float> fdrho, fp;      ///< rho - rhoRef [kg/m3], pressure [Pa]
+    std::vector<float> fvol, fvolFluid; ///< as vol and volFluid [m2]
+    /// The non-wall particles alone, in the same order (with 'single'): what the float wall
+    /// loop sums over, so that the ghosts (a third to a half of the candidates of a node
+    /// next to the bed) are not even loaded. nonWallBefore[i]: non-wall particles before i
+    /// (size() + 1 entries); sph::NonWallParticles maps the cell list's ranges with it.
+    struct NonWall {
+        std::vector<std::uint32_t> before;
+        std::vector<double> x, y;        ///< position [m]
+        std::vector<float> ux, uy;       ///< velocity [m/s]
+        std::vector<float> drho, p, vol; ///< rho - rhoRef [kg/m3], pressure [Pa], m / rho [m2]
+    } nonWall;
+
     std::size_t size() const { return x.empty() ? 0 : x.size() - padding; }
     /// Copy every particle of 'ps' (parallel over particles).
     void pack(const ParticleSet& ps);
     /// Copy u, rho, p and the volumes of the listed particles only (after a wall update).
     void repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which);
-    std::size_t bytes() const { return 8 * x.capacity() * sizeof(double); }
+    std::size_t bytes() const {
+        return 8 * x.capacity() * sizeof(double) + 6 * fux.capacity() * sizeof(float) +
+               nonWall.before.capacity() * sizeof(std::uint32_t) +
+               2 * nonWall.x.capacity() * sizeof(double) + 5 * nonWall.ux.capacity() * sizeof(float);
+    }
 
 private:
     /// Everything but the position of particle i.
     void copyState(const ParticleSet& ps, std::size_t i);
+    /// The non-wall copies (after the full arrays are packed).
+    void packNonWall(const ParticleSet& ps);
 };
 
 } // namespace wcsph

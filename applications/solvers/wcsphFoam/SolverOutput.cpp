@@ -126,6 +126,7 @@ void SolverOutput::printSetup() const {
               << diffusionName(sp.diffusion) << " (delta = " << sp.delta << "), walls "
               << (sp.slip == boundaries::WallSlip::freeSlip ? "free slip" : "no slip")
               << (sp.singleFields ? ", fields U rho p in single precision" : "")
+              << (sp.singlePairs ? ", float pair loops" : ", double pair loops")
               << (sp.shifting.active ? ", particle shifting sun2017 (C = " +
                                            showNumber(sp.shifting.coefficient) + ")"
                                      : "")

@@ -98,7 +98,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     const auto schemes = io::Dictionary::read(caseFile(caseDir, "system/sphSchemes"));
     schemes.checkKeys({"kernel", "hByDx", "cfl", "viscosity", "densityDiffusion", "walls",
                        "densityBand", "skin", "writeVTK", "wallCheckInterval",
-                       "fieldPrecision", "shifting"});
+                       "fieldPrecision", "pairPrecision", "shifting"});
 
     solvers::SchemeParams& p = s.scheme;
     p.kernel = getEnumOrDefault<kernels::KernelType>(
@@ -209,6 +209,9 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     // Storage precision of velocity, rho and p (positions are always double).
     p.singleFields = getEnumOrDefault<bool>(schemes, "fieldPrecision",
                                             {{"double", false}, {"single", true}}, false);
+    // Arithmetic of the AVX2 force and wall loops (doc/performance.md, "Float pair loop").
+    p.singlePairs = getEnumOrDefault<bool>(schemes, "pairPrecision",
+                                           {{"double", false}, {"single", true}}, p.singlePairs);
     s.writeVTK = schemes.getOrDefault<bool>("writeVTK", false);
 
     const io::Dictionary& domain = particles.subDict("domain");

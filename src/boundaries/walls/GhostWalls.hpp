@@ -23,6 +23,7 @@
 #include "sph/physics/EquationOfState.hpp"
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace wcsph::boundaries {
@@ -41,7 +42,9 @@ struct WallParams {
 /// wallIndex[0 .. n): reads the flat copies 'a' of the particle state (PairArrays, packed
 /// after the buffers imposed their state; its volFluid is 0 on wall particles, which masks
 /// them out of the sums) and writes p, rho and velocity of those wall particles in 'ps'.
-template <class Kernel> struct GhostWallUpdate {
+/// single: the AVX2 path runs 8 float lanes over PairArrays' float copies of the non-wall
+/// particles (sphSchemes pairPrecision single); the lane sums and the wall state are double.
+template <class Kernel, bool single = false> struct GhostWallUpdate {
     using Result = sph::NoResult;
     static constexpr bool hasScalar = false;
     static constexpr std::ptrdiff_t blockSize = 64;
@@ -55,26 +58,71 @@ template <class Kernel> struct GhostWallUpdate {
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t w0, std::ptrdiff_t w1, Result&) const {
-        using T = kernels::simd::Vd<W>;
         namespace simd = kernels::simd;
+        using T = std::conditional_t<single && W == 4, simd::Vf<8>, simd::Vd<W>>;
+        using E = simd::ElementOf<T>;
+        constexpr bool f32 = std::is_same_v<E, float>;
         const Kernel Kl = K; // a local copy: its constants stay in registers
-        const Scalar s2 = Kl.support2();
-        const GhostPairParams<double> c{wp.g.x(), wp.g.y()};
-        const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+        E s2;
+        if constexpr (f32) {
+            s2 = sph::floatCut(Kl.support2()); // widened as the force loop's cut
+        } else {
+            s2 = Kl.support2();
+        }
+        const GhostPairParams<E> c{static_cast<E>(wp.g.x()), static_cast<E>(wp.g.y())};
+        if constexpr (f32) {
+            runFloat<T>(w0, w1, Kl, s2, c);
+        } else {
+            const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+            for (std::ptrdiff_t w = w0; w < w1; ++w) {
+                const std::uint32_t k = wallIndex[w];
+                const Vector2 node = ps.mirror[k];
+                const Vector2 xk = ps.position[k];
+                ShepardSums<T> s;
+                sph::forEachCandidate<T, false>(
+                    cells, node, node.x(), node.y(), pos, s2,
+                    [&](std::uint32_t j, T, T, T r2, auto in) __attribute__((always_inline)) {
+                        const T wV =
+                            simd::keep(Kl.WIn(r2) * simd::load<T>(a.volFluid.data() + j), in);
+                        ghostPair(wV, xk.x() - pos.xs<T>(j), xk.y() - pos.ys<T>(j),
+                                  neighbourState<T>(j), c, s);
+                    });
+                finish(k, node, xk, laneSums(s));
+            }
+        }
+    }
+
+    /// The float lanes, over the non-wall particles alone (PairArrays::nonWall): the ghosts
+    /// of the candidate ranges are skipped, not loaded and masked.
+    template <class T>
+    [[gnu::always_inline]] void runFloat(std::ptrdiff_t w0, std::ptrdiff_t w1, const Kernel& Kl,
+                                         float s2, const GhostPairParams<float>& c) const {
+        namespace simd = kernels::simd;
+        const PairArrays::NonWall& nw = a.nonWall;
+        const sph::FlatPositions<double> pos{nw.x.data(), nw.y.data()};
+        const sph::NonWallParticles ranges{nw.before.data()};
+        const float rhoRef = static_cast<float>(a.rhoRef);
         for (std::ptrdiff_t w = w0; w < w1; ++w) {
             const std::uint32_t k = wallIndex[w];
             const Vector2 node = ps.mirror[k];
             const Vector2 xk = ps.position[k];
+            // r_k - r_j = (r_k - r_I) + (r_I - r_j): the second part is the candidate's
+            // relative position, so float lanes never hold an absolute position.
+            const float kx = static_cast<float>(xk.x() - node.x());
+            const float ky = static_cast<float>(xk.y() - node.y());
             ShepardSums<T> s;
             sph::forEachCandidate<T, false>(
                 cells, node, node.x(), node.y(), pos, s2,
-                [&](std::uint32_t j, T, T, T r2, auto in) __attribute__((always_inline)) {
-                    const T wV =
-                        simd::keep(Kl.WIn(r2) * simd::load<T>(a.volFluid.data() + j), in);
-                    ghostPair(wV, pos.xs<T>(j), pos.ys<T>(j), neighbourState<T>(j), xk.x(),
-                              xk.y(), c, s);
-                });
-            finish(k, node, xk, laneSums(s));
+                [&](std::uint32_t j, T rx, T ry, T r2, auto in) __attribute__((always_inline)) {
+                    const T wV = simd::keep(Kl.WIn(r2) * simd::load<T>(nw.vol.data() + j), in);
+                    const sph::PairState<T> sj{simd::load<T>(nw.ux.data() + j),
+                                               simd::load<T>(nw.uy.data() + j),
+                                               simd::load<T>(nw.drho.data() + j) + rhoRef,
+                                               simd::load<T>(nw.p.data() + j)};
+                    ghostPair(wV, kx + rx, ky + ry, sj, c, s);
+                },
+                ranges);
+            finish(k, node, xk, laneSumsDouble(s));
         }
     }
 

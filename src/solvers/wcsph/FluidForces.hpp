@@ -32,7 +32,11 @@ struct ForceMax {
     }
 };
 
-template <class Kernel> struct FluidForces {
+/// single: the AVX2 path runs 8 float lanes (sphSchemes pairPrecision single): relative
+/// positions, the state of the neighbours (PairArrays' float copies, density as rho - rho0)
+/// and the pair terms in float, the lane sums and the rates in double. The other paths
+/// (scalar, 2-wide) stay double.
+template <class Kernel, bool single = false> struct FluidForces {
     using Result = ForceMax;
     static constexpr bool hasScalar = true;
     static constexpr std::ptrdiff_t blockSize = 128;
@@ -47,11 +51,32 @@ template <class Kernel> struct FluidForces {
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, ForceMax& m) const {
-        using T = std::conditional_t<W == 1, double, kernels::simd::Vd<W>>;
+        if constexpr (single && W == 4) {
+            runLanes<kernels::simd::Vf<8>>(i0, i1, m);
+        } else {
+            runLanes<std::conditional_t<W == 1, double, kernels::simd::Vd<W>>>(i0, i1, m);
+        }
+    }
+
+    template <class T>
+    [[gnu::always_inline]] void runLanes(std::ptrdiff_t i0, std::ptrdiff_t i1, ForceMax& m) const {
         namespace simd = kernels::simd;
+        using E = simd::ElementOf<T>;
+        constexpr bool f32 = std::is_same_v<E, float>;
         const Kernel Kl = K; // a local copy: its constants stay in registers
+        sph::FluidPairParams<E> ce;
+        if constexpr (f32) {
+            ce = sph::singlePrecision(c);
+        } else {
+            ce = c;
+        }
         const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
-        const double* V = a.vol.data();
+        const E* V;
+        if constexpr (f32) {
+            V = a.fvol.data();
+        } else {
+            V = a.vol.data();
+        }
         for (std::ptrdiff_t i = i0; i < i1; ++i) {
             if (kind[i] != ParticleKind::fluid) {
                 acc[i].setZero();
@@ -59,16 +84,28 @@ template <class Kernel> struct FluidForces {
                 continue;
             }
             const double xi = a.x[i], yi = a.y[i];
-            const sph::PairState<double> si = state<double>(i);
+            const sph::PairState<double> si = stateDouble(i);
+            sph::PairState<E> se;
+            if constexpr (f32) {
+                se = {static_cast<float>(si.ux), static_cast<float>(si.uy),
+                      static_cast<float>(si.rho - a.rhoRef), static_cast<float>(si.p)};
+            } else {
+                se = si;
+            }
             sph::FluidSums<T> s;
             const std::uint64_t count = sph::forEachCandidate<T, true>(
-                cells, Vector2(xi, yi), xi, yi, pos, c.s2,
+                cells, Vector2(xi, yi), xi, yi, pos, ce.s2,
                 [&](std::uint32_t j, T rx, T ry, T r2, auto in) __attribute__((always_inline)) {
                     // grad_i W_ij V_j = rIJ FV; F for every lane, then masked.
                     const T FV = simd::keep(Kl.FIn(r2) * simd::load<T>(V + j), in);
-                    sph::fluidPair(si, state<T>(j), rx, ry, r2, FV, in, c, s);
+                    sph::fluidPair(se, state<T>(j), rx, ry, r2, FV, in, ce, s);
                 });
-            const sph::FluidSums<double> sum = sph::laneSums(s);
+            sph::FluidSums<double> sum;
+            if constexpr (f32) {
+                sum = sph::laneSumsDouble(s);
+            } else {
+                sum = sph::laneSums(s);
+            }
             const sph::FluidRates<double> r = sph::fluidRates(si, sum, c);
             const Vector2 acc1(r.ax, r.ay);
             acc[i] = acc1;
@@ -80,10 +117,21 @@ template <class Kernel> struct FluidForces {
         }
     }
 
+    [[gnu::always_inline]] sph::PairState<double> stateDouble(std::size_t i) const {
+        return {a.ux[i], a.uy[i], a.rho[i], a.p[i]};
+    }
+
+    /// The neighbours' state from j on: double, or the float copies (density as rho - rho0:
+    /// only differences of it enter the pair terms).
     template <class T> [[gnu::always_inline]] sph::PairState<T> state(std::size_t j) const {
         namespace simd = kernels::simd;
-        return {simd::load<T>(a.ux.data() + j), simd::load<T>(a.uy.data() + j),
-                simd::load<T>(a.rho.data() + j), simd::load<T>(a.p.data() + j)};
+        if constexpr (std::is_same_v<simd::ElementOf<T>, float>) {
+            return {simd::load<T>(a.fux.data() + j), simd::load<T>(a.fuy.data() + j),
+                    simd::load<T>(a.fdrho.data() + j), simd::load<T>(a.fp.data() + j)};
+        } else {
+            return {simd::load<T>(a.ux.data() + j), simd::load<T>(a.uy.data() + j),
+                    simd::load<T>(a.rho.data() + j), simd::load<T>(a.p.data() + j)};
+        }
     }
 };
 

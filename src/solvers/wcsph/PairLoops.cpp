@@ -25,7 +25,7 @@ sph::FluidPairParams<double> fluidPairParams(const SchemeParams& p, Scalar suppo
     return c;
 }
 
-template <class Kernel> class KernelPairLoops final : public PairLoops {
+template <class Kernel, bool single> class KernelPairLoops final : public PairLoops {
 public:
     explicit KernelPairLoops(const SchemeParams& p)
         : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip},
@@ -33,14 +33,14 @@ public:
 
     ForceMax forces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                     sph::ParticleRates& rates) const override {
-        const FluidForces<Kernel> body{a,  cells, kind, K_, fc_, rates.acceleration.data(),
+        const FluidForces<Kernel, single> body{a,  cells, kind, K_, fc_, rates.acceleration.data(),
                                        rates.densityRate.data()};
         return force_(body, static_cast<std::ptrdiff_t>(a.size()));
     }
 
     void walls(ParticleSet& ps, const PairArrays& a, const CellList& cells,
                const std::vector<std::uint32_t>& walls) const override {
-        const boundaries::GhostWallUpdate<Kernel> body{ps, a, cells, K_, wp_, walls.data()};
+        const boundaries::GhostWallUpdate<Kernel, single> body{ps, a, cells, K_, wp_, walls.data()};
         wall_(body, static_cast<std::ptrdiff_t>(walls.size()));
     }
 
@@ -95,8 +95,8 @@ private:
     Kernel K_;
     sph::FluidPairParams<double> fc_;
     boundaries::WallParams wp_;
-    sph::NeighbourLoop<FluidForces<Kernel>> force_;
-    sph::NeighbourLoop<boundaries::GhostWallUpdate<Kernel>> wall_;
+    sph::NeighbourLoop<FluidForces<Kernel, single>> force_;
+    sph::NeighbourLoop<boundaries::GhostWallUpdate<Kernel, single>> wall_;
     sph::ShiftingParams shifting_;
     Scalar h_, c0_, dx_;
     sph::NeighbourLoop<ParticleShifting<Kernel>> shiftSumLoop_;
@@ -107,16 +107,23 @@ private:
     mutable std::vector<double> shiftX_, shiftY_;
 };
 
+template <class Kernel> std::unique_ptr<PairLoops> makeLoops(const SchemeParams& params) {
+    if (params.singlePairs) {
+        return std::make_unique<KernelPairLoops<Kernel, true>>(params);
+    }
+    return std::make_unique<KernelPairLoops<Kernel, false>>(params);
+}
+
 } // namespace
 
 std::unique_ptr<PairLoops> makePairLoops(const SchemeParams& params) {
     switch (params.kernel) {
     case kernels::KernelType::wendlandC2:
-        return std::make_unique<KernelPairLoops<kernels::WendlandC2>>(params);
+        return makeLoops<kernels::WendlandC2>(params);
     case kernels::KernelType::renormalisedGaussian:
         break;
     }
-    return std::make_unique<KernelPairLoops<kernels::RenormalisedGaussian>>(params);
+    return makeLoops<kernels::RenormalisedGaussian>(params);
 }
 
 } // namespace wcsph::solvers

@@ -37,6 +37,12 @@ struct SchemeParams {
     /// sphSchemes 'fieldPrecision single': velocity, rho and p stored as float
     /// (sph/integration/FieldPrecision.hpp); false: bitwise the plain scheme.
     bool singleFields = false;
+    /// sphSchemes 'pairPrecision single' (the default): the AVX2 force and wall loops run 8
+    /// float lanes (relative positions and pair terms in float, sums and rates in double),
+    /// 1.6 to 1.8 times faster than 'double', the 4-double loops, with the same jump and tank
+    /// figures (doc/performance.md, "Float pair loop"). CPUs without AVX2 run the double loops
+    /// either way.
+    bool singlePairs = true;
     /// sphSchemes shifting: particle shifting after the corrector (off by default).
     sph::ShiftingParams shifting;
 };

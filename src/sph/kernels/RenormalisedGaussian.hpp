@@ -44,29 +44,33 @@ public:
 
     /// W without the support test, for the masked pair loops (>= 0 for any r2); T is double
     /// or simd::Vd<W>.
+    /// With float lanes the constants are rounded to float (sphSchemes pairPrecision single).
     template <class T> [[gnu::always_inline]] T WIn(T r2) const {
-        const T w = expNonPositive(r2 * -invH2_) - shift_;
-        if constexpr (std::is_same_v<T, double>) {
-            return w > 0 ? norm_ * w : 0.0;
+        using E = simd::ElementOf<T>;
+        const T w = expNonPositive(r2 * E(-invH2_)) - E(shift_);
+        if constexpr (std::is_arithmetic_v<T>) {
+            return w > 0 ? E(norm_) * w : E(0);
         } else {
-            return simd::maxOf(w, T{}) * norm_;
+            return simd::maxOf(w, T{}) * E(norm_);
         }
     }
     /// F without the support test, for the masked pair loops.
     template <class T> [[gnu::always_inline]] T FIn(T r2) const {
-        return expNonPositive(r2 * -invH2_) * fNorm_;
+        using E = simd::ElementOf<T>;
+        return expNonPositive(r2 * E(-invH2_)) * E(fNorm_);
     }
     /// W and F together from one exponential (the shifting sums need both): the same
     /// arithmetic as WIn and FIn, so the same bits.
     template <class T> [[gnu::always_inline]] void WFIn(T r2, T& w, T& f) const {
-        const T e = expNonPositive(r2 * -invH2_);
-        const T ws = e - shift_;
-        if constexpr (std::is_same_v<T, double>) {
-            w = ws > 0 ? norm_ * ws : 0.0;
+        using E = simd::ElementOf<T>;
+        const T e = expNonPositive(r2 * E(-invH2_));
+        const T ws = e - E(shift_);
+        if constexpr (std::is_arithmetic_v<T>) {
+            w = ws > 0 ? E(norm_) * ws : E(0);
         } else {
-            w = simd::maxOf(ws, T{}) * norm_;
+            w = simd::maxOf(ws, T{}) * E(norm_);
         }
-        f = e * fNorm_;
+        f = e * E(fNorm_);
     }
 
 private:

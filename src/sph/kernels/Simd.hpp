@@ -34,6 +34,9 @@ template <class E, int W> struct Pack {
 /// W doubles, and the integer mask vector of the same shape.
 template <int W> using Vd = typename Pack<double, W>::V;
 template <int W> using Vi = typename Pack<double, W>::I;
+/// W floats: the single-precision pair loops (sphSchemes pairPrecision single) run 8 floats
+/// in the registers where the double loops run 4 doubles.
+template <int W> using Vf = typename Pack<float, W>::V;
 
 /// Element type of a vector (or the scalar itself).
 template <class V> using Elem = std::remove_cvref_t<decltype(std::declval<V>()[0])>;
@@ -63,6 +66,43 @@ template <class V> [[gnu::always_inline]] inline V load(const ElementOf<V>* p) {
         V v;
         __builtin_memcpy(&v, p, sizeof(v));
         return v;
+    }
+}
+/// xi - x[j .. j + lanes): the differences taken in the element type of x (double), then
+/// rounded to V's (float for the single-precision loops). Relative positions in float are
+/// exact to float's 6e-8 of the distance, where absolute positions in float would carry
+/// 6e-8 of the distance from the origin (3e-5 dx at 1 m with dx = 2 mm).
+template <class V, class E>
+[[gnu::always_inline]] inline V differenceFrom(E xi, const E* x) {
+    if constexpr (std::is_same_v<ElementOf<V>, E>) {
+        return xi - load<V>(x);
+    } else {
+        // Two vectors of E (each as many lanes as half of V), converted and joined: with
+        // AVX2, two vsubpd, two vcvtpd2ps and one vinsertf128.
+        constexpr int half = lanes<V> / 2;
+        typedef E Wide __attribute__((vector_size(half * sizeof(E))));
+        typedef ElementOf<V> Narrow __attribute__((vector_size(half * sizeof(ElementOf<V>))));
+        const Narrow lo = __builtin_convertvector(xi - load<Wide>(x), Narrow);
+        const Narrow hi = __builtin_convertvector(xi - load<Wide>(x + half), Narrow);
+        if constexpr (half == 4) {
+            return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+        } else {
+            static_assert(half == 2, "float lanes: 4 or 8");
+            return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
+        }
+    }
+}
+/// Lane sum in double, lanes in a fixed order (the float loops accumulate per lane in float,
+/// over about 6 neighbours a lane, and add the lanes in double).
+template <class V> [[gnu::always_inline]] inline double sumDouble(V v) {
+    if constexpr (std::is_arithmetic_v<V>) {
+        return static_cast<double>(v);
+    } else {
+        double s = static_cast<double>(v[0]);
+        for (int l = 1; l < lanes<V>; ++l) {
+            s += static_cast<double>(v[l]);
+        }
+        return s;
     }
 }
 /// 0, 1, 2, ... as integer lanes.

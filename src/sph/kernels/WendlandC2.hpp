@@ -39,32 +39,35 @@ public:
     /// W without the support test (0 beyond the support), for the masked pair loops; T is
     /// double or simd::Vd<W>.
     template <class T> [[gnu::always_inline]] T WIn(T r2) const {
-        const T q = sqrtLanes(r2) * invH_;
-        T a = 1.0 - 0.5 * q;
-        a = a > 0.0 ? a : T{};
+        using E = simd::ElementOf<T>;
+        const T q = sqrtLanes(r2) * E(invH_);
+        T a = E(1) - E(0.5) * q;
+        a = a > E(0) ? a : T{};
         const T a2 = a * a;
-        return a2 * a2 * (2.0 * q + 1.0) * alpha_;
+        return a2 * a2 * (E(2) * q + E(1)) * E(alpha_);
     }
     /// F without the support test (0 beyond the support), for the masked pair loops.
     template <class T> [[gnu::always_inline]] T FIn(T r2) const {
-        const T q = sqrtLanes(r2) * invH_;
-        T a = 1.0 - 0.5 * q;
-        a = a > 0.0 ? a : T{};
-        return a * a * a * (-5.0 * alpha_ * invH_ * invH_);
+        using E = simd::ElementOf<T>;
+        const T q = sqrtLanes(r2) * E(invH_);
+        T a = E(1) - E(0.5) * q;
+        a = a > E(0) ? a : T{};
+        return a * a * a * E(-5.0 * alpha_ * invH_ * invH_);
     }
     /// W and F together, sharing the square root (the same arithmetic as WIn and FIn).
     template <class T> [[gnu::always_inline]] void WFIn(T r2, T& w, T& f) const {
-        const T q = sqrtLanes(r2) * invH_;
-        T a = 1.0 - 0.5 * q;
-        a = a > 0.0 ? a : T{};
+        using E = simd::ElementOf<T>;
+        const T q = sqrtLanes(r2) * E(invH_);
+        T a = E(1) - E(0.5) * q;
+        a = a > E(0) ? a : T{};
         const T a2 = a * a;
-        w = a2 * a2 * (2.0 * q + 1.0) * alpha_;
-        f = a * a * a * (-5.0 * alpha_ * invH_ * invH_);
+        w = a2 * a2 * (E(2) * q + E(1)) * E(alpha_);
+        f = a * a * a * E(-5.0 * alpha_ * invH_ * invH_);
     }
 
 private:
     template <class T> [[gnu::always_inline]] static T sqrtLanes(T r2) {
-        if constexpr (std::is_same_v<T, double>) {
+        if constexpr (std::is_arithmetic_v<T>) {
             return std::sqrt(r2);
         } else {
             T q{};

@@ -23,12 +23,14 @@
 #include "sph/kernels/Simd.hpp"
 
 #include <cstdint>
+#include <type_traits>
 
 namespace wcsph::sph {
 
 enum class DensityDiffusion { none, molteniColagrossi, fourtakas };
 
-/// Constants of the pair terms, precomputed once per run; S = double (float: benchmarks).
+/// Constants of the pair terms, precomputed once per run; S = double, or float for the float
+/// pair loops (singlePrecision below).
 template <class S = double> struct FluidPairParams {
     S s2 = 0;        ///< support^2 of the kernel [m2]
     S eta2 = 0;      ///< (0.1 h)^2 [m2]
@@ -67,13 +69,23 @@ template <class S, class T, class M>
     const T uyIJ = i.uy - j.uy;
     s.div += uxIJ * gx + uyIJ * gy;
     const T pSum = i.p + j.p;
-    s.px -= pSum * gx;
-    s.py -= pSum * gy;
     // One reciprocal for the viscous and the diffusion terms.
     const T inv = S(1) / (r2 + c.eta2);
     const T piIJ = (uxIJ * rx + uyIJ * ry) * inv;
-    s.vx += piIJ * gx;
-    s.vy += piIJ * gy;
+    if constexpr (std::is_same_v<kernels::simd::ElementOf<T>, float>) {
+        // Float lanes: pressure and viscous terms in one sum (px holds px + viscCoeff vx, vx
+        // stays 0), two accumulators fewer, so that the 8-float loop keeps its sums in the 16
+        // AVX2 registers. The viscous part (~2 % of the pressure part in a jump) then carries
+        // float's round-off of the sum, 6e-8 of the pressure part.
+        const T t = c.viscCoeff * piIJ - pSum;
+        s.px += t * gx;
+        s.py += t * gy;
+    } else {
+        s.px -= pSum * gx;
+        s.py -= pSum * gy;
+        s.vx += piIJ * gx;
+        s.vy += piIJ * gy;
+    }
     s.piMax = kernels::simd::maxOf(s.piMax, kernels::simd::absKept(piIJ, in));
     // rho_j - rho_i - (rho^H_j - rho^H_i), rho^H_j - rho^H_i = -rho0 g.rIJ/c0^2
     const T dRho = (j.rho - i.rho) + (c.hgx * rx + c.hgy * ry);
@@ -86,6 +98,40 @@ template <class T> [[gnu::always_inline]] inline auto laneSums(const FluidSums<T
     namespace simd = kernels::simd;
     return FluidSums<S>{simd::sum(s.div),  simd::sum(s.px), simd::sum(s.py), simd::sum(s.vx),
                         simd::sum(s.vy),   simd::sum(s.diff), simd::maxLane(s.piMax)};
+}
+
+/// The lanes of s summed in double, in a fixed order (the float loops: each lane holds the
+/// float sum of about 6 neighbours, the lanes are added in double).
+template <class T> [[gnu::always_inline]] inline FluidSums<double> laneSumsDouble(const FluidSums<T>& s) {
+    namespace simd = kernels::simd;
+    return FluidSums<double>{simd::sumDouble(s.div),  simd::sumDouble(s.px),
+                             simd::sumDouble(s.py),   simd::sumDouble(s.vx),
+                             simd::sumDouble(s.vy),   simd::sumDouble(s.diff),
+                             static_cast<double>(simd::maxLane(s.piMax))};
+}
+
+/// The support cut on r^2 for float lanes. Lattice nodes at exactly the support radius (4 dx
+/// for the Gaussian at h = 4/3 dx, where F does not vanish) must stay inside whatever the
+/// round-off: r^2 in float carries up to about 2e-7 relative (rIJ rounded once from double,
+/// squared, summed), so the cut is widened by 1e-6 relative, 5e-7 of the radius (the double
+/// cut: 1e-10). Pairs of a moving flow that lie within that sliver of the support radius
+/// count in the float loops and not in the double ones; for the C0 Gaussian each such pair
+/// is worth e^-9 = 1.2e-4 of a near pair's F.
+inline float floatCut(double s2) { return static_cast<float>(s2 * (1 + 1e-6)); }
+
+/// The constants rounded to float, for the float pair loops (the cut: floatCut).
+inline FluidPairParams<float> singlePrecision(const FluidPairParams<double>& c) {
+    FluidPairParams<float> f;
+    f.s2 = floatCut(c.s2);
+    f.eta2 = static_cast<float>(c.eta2);
+    f.viscCoeff = static_cast<float>(c.viscCoeff);
+    f.diffCoeff = static_cast<float>(c.diffCoeff);
+    f.hgx = static_cast<float>(c.hgx);
+    f.hgy = static_cast<float>(c.hgy);
+    f.gx = static_cast<float>(c.gx);
+    f.gy = static_cast<float>(c.gy);
+    f.h = static_cast<float>(c.h);
+    return f;
 }
 
 /// Rates of particle i from its summed terms.

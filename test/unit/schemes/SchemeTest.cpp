@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -73,6 +75,7 @@ TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
     p.lo = Vector2(-0.05, -0.05);
     p.hi = Vector2(0.07, 0.07);
     p.densityBand = 0.5;
+    p.singlePairs = false; // double loops: conservation to 1e-12 (float: the test below)
     solvers::WcsphScheme scheme(p, ps);
     const Vector2 m0 = totalMomentum(ps);
     double scale = 0;
@@ -341,9 +344,11 @@ TEST(WcsphScheme, SingleFieldsAreFloatAfterAStep) {
 TEST(WcsphScheme, ScalarAndSimdPathsAgree) {
     const char* old = std::getenv("WCSPH_SIMD_WIDTH");
     const std::string saved = old ? old : "";
-    const auto run = [](const char* width) {
+    solvers::SchemeParams dbl = coarseTankParams(false);
+    dbl.singlePairs = false; // the double loops at every width
+    const auto run = [&dbl](const char* width) {
         setenv("WCSPH_SIMD_WIDTH", width, 1);
-        return steppedTank(nullptr, 5);
+        return steppedTank(&dbl, 5);
     };
     const ParticleSet scalar = run("1");
     const ParticleSet scalarAgain = run("1");
@@ -485,4 +490,162 @@ TEST(GhostWalls, FreeSlipMirrorsNormalVelocityAndCarriesHydrostatics) {
         }
     }
     EXPECT_GT(checked, 20);
+}
+
+// sphSchemes pairPrecision single: the AVX2 force and wall loops in 8 float lanes (relative
+// positions, pair terms) with the sums in double. CPUs without AVX2 run the double loops
+// whatever the setting (nothing to compare there).
+// One evaluation on the tank lattice with random velocities: the same interactions (lattice
+// nodes at exactly the support radius stay inside the float cut), rates and wall states
+// within float's round-off of the pair terms.
+TEST(WcsphScheme, FloatPairLoopsAgreeWithDouble) {
+    if (sph::simdWidth() != 4) {
+        GTEST_SKIP() << "no AVX2: pairPrecision single runs the double loops";
+    }
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> du(-0.01, 0.01);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) {
+            ps.velocity[i] = Vector2(du(rng), du(rng));
+        }
+    }
+    solvers::SchemeParams pd = coarseTankParams(false);
+    pd.singlePairs = false;
+    solvers::SchemeParams pf = pd;
+    pf.singlePairs = true;
+    const auto loopsD = solvers::makePairLoops(pd);
+    const auto loopsF = solvers::makePairLoops(pf);
+    CellList cells(pd.lo, pd.hi, loopsD->support() + pd.skin * pd.h, 4);
+    cells.build(ps.position);
+    ps.permute(cells.order());
+    std::vector<std::uint32_t> walls;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::wall) {
+            walls.push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    PairArrays a;
+    a.single = true;
+    a.rhoRef = pd.eos.rho0;
+    a.pack(ps);
+    // Walls from the fluid: p within float's 6e-8 of the sums (largest wall p ~ 660 Pa).
+    ParticleSet wd = ps, wf = ps;
+    loopsD->walls(wd, a, cells, walls);
+    loopsF->walls(wf, a, cells, walls);
+    double pMax = 0, dp = 0, dwu = 0;
+    for (const std::uint32_t k : walls) {
+        pMax = std::max(pMax, std::abs(wd.p[k]));
+        dp = std::max(dp, std::abs(wd.p[k] - wf.p[k]));
+        dwu = std::max(dwu, (wd.velocity[k] - wf.velocity[k]).norm());
+    }
+    EXPECT_GT(pMax, 100.0);
+    EXPECT_LT(dp, 1e-6 * pMax) << dp; // measured 2.6e-8 of pMax
+    EXPECT_LT(dwu, 1e-8) << dwu;       // velocities 0.01 m/s; measured 5e-10
+    a.pack(wd);
+
+    sph::ParticleRates rd, rf;
+    rd.resize(ps.size());
+    rf.resize(ps.size());
+    const solvers::ForceMax md = loopsD->forces(a, cells, wd.kind.data(), rd);
+    const solvers::ForceMax mf = loopsF->forces(a, cells, wd.kind.data(), rf);
+    EXPECT_EQ(md.count, mf.count) << "the float cut must hold the same lattice neighbours";
+    double da = 0, dr = 0, rMax = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) {
+            da = std::max(da, (rd.acceleration[i] - rf.acceleration[i]).norm());
+            dr = std::max(dr, std::abs(rd.densityRate[i] - rf.densityRate[i]));
+            rMax = std::max(rMax, std::abs(rd.densityRate[i]));
+        }
+    }
+    // The pressure terms of one pair are ~100 m/s2 at this depth (p / (rho dx)), 46 of them
+    // nearly cancelling: float's 6e-8 each gives ~4e-5 m/s2 at worst. Measured 3e-6.
+    EXPECT_LT(da, 4e-5) << da;
+    EXPECT_LT(dr, 1e-6 * rMax) << dr; // measured 1.7e-7 of the largest rate
+    EXPECT_NEAR(mf.visc, md.visc, 1e-6 * md.visc);
+}
+
+// Five steps of the moving tank: the float loops are bitwise reproducible, and the state
+// follows the double loops to round-off, except where a pair moves across the support radius
+// within the float cut's widening (5e-7 of the radius): such a pair counts in one loop and not
+// the other, worth F(3h) = 1.2e-4 F(0) for the C0 Gaussian. So most particles agree to
+// round-off (the median), and the others to a pair at the support radius.
+TEST(WcsphScheme, FloatPairLoopsFollowDoubleOverSteps) {
+    if (sph::simdWidth() != 4) {
+        GTEST_SKIP() << "no AVX2: pairPrecision single runs the double loops";
+    }
+    solvers::SchemeParams single = coarseTankParams(false);
+    single.singlePairs = true;
+    solvers::SchemeParams dbl = single;
+    dbl.singlePairs = false;
+    const ParticleSet f = steppedTank(&single, 5);
+    const ParticleSet fAgain = steppedTank(&single, 5);
+    const ParticleSet d = steppedTank(&dbl, 5);
+    ASSERT_EQ(f.size(), d.size());
+    std::vector<double> du, drho;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        ASSERT_EQ(f.id[i], d.id[i]) << i;
+        EXPECT_EQ(f.position[i], fAgain.position[i]) << i;
+        EXPECT_EQ(f.rho[i], fAgain.rho[i]) << i;
+        if (f.kind[i] == ParticleKind::fluid) {
+            du.push_back((f.velocity[i] - d.velocity[i]).norm());
+            drho.push_back(std::abs(f.rho[i] - d.rho[i]));
+        }
+    }
+    std::sort(du.begin(), du.end());
+    std::sort(drho.begin(), drho.end());
+    const std::size_t mid = du.size() / 2;
+    std::printf("float - double after 5 steps: |du| median %.3g max %.3g m/s, |drho| median "
+                "%.3g max %.3g kg/m3\n", du[mid], du.back(), drho[mid], drho.back());
+    EXPECT_GT(drho.back(), 0.0) << "the float loops must actually run";
+    // Velocities change by ~1e-3 m/s per step here; float sums carry ~1e-6 of that. The
+    // median particle is not reached by the few pairs that cross the support radius.
+    EXPECT_LT(du[mid], 1e-8) << du[mid];
+    EXPECT_LT(drho[mid], 1e-6) << drho[mid];
+    // One pair at the support radius over 5 steps: (p_i + p_j) F(3h) r V / rho dt ~ 4e-6 m/s.
+    EXPECT_LT(du.back(), 2e-5) << du.back();
+}
+
+// The isolated patch with the float loops: momentum is conserved to float's round-off of
+// the pair terms (each side of a pair rounds its own volumes), not to double's.
+TEST(WcsphScheme, FloatPairLoopsConserveMomentumToFloatRoundOff) {
+    if (sph::simdWidth() != 4) {
+        GTEST_SKIP() << "no AVX2: pairPrecision single runs the double loops";
+    }
+    const double dx = 0.001;
+    ParticleSet ps;
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> du(-0.1, 0.1);
+    Label id = 0;
+    for (int i = 0; i < 20; ++i) {
+        for (int j = 0; j < 20; ++j) {
+            const double rho = 1000 + du(rng) * 10;
+            ps.add(Vector2((i + 0.5) * dx, (j + 0.5) * dx), Vector2(du(rng), du(rng)), rho,
+                   100 * (rho - 1000), 1000 * dx * dx, ParticleKind::fluid, id++);
+        }
+    }
+    solvers::SchemeParams p;
+    p.dx = dx;
+    p.h = 4.0 / 3.0 * dx;
+    p.eos.c0 = 10;
+    p.g = Vector2::Zero();
+    p.lo = Vector2(-0.05, -0.05);
+    p.hi = Vector2(0.07, 0.07);
+    p.densityBand = 0.5;
+    p.singlePairs = true;
+    solvers::WcsphScheme scheme(p, ps);
+    const Vector2 m0 = totalMomentum(ps);
+    double scale = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        scale += ps.mass[i] * ps.velocity[i].norm();
+    }
+    for (int s = 0; s < 50; ++s) {
+        const double dt = scheme.stableDeltaT(0);
+        scheme.step(dt);
+    }
+    const Vector2 m1 = totalMomentum(ps);
+    RecordProperty("relativeDrift", std::to_string((m1 - m0).norm() / scale));
+    EXPECT_LT((m1 - m0).norm(), 1e-6 * scale) << "momentum drift " << (m1 - m0).transpose();
+    EXPECT_GT((m1 - m0).norm(), 0.0) << "float round-off should show (or the loops are double)";
 }

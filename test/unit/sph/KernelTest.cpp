@@ -324,6 +324,68 @@ TEST(KernelFast, ExpNonPositiveMatchesStdExp) {
     EXPECT_LT(worst, 4e-16) << "largest relative error " << worst;
 }
 
+// The float exp of the float pair loops (pairPrecision single) against std::exp over the
+// range the kernels use (q^2 up to about 50 for the farthest candidates) and down to its
+// clamp at -87: within 2 float ulp.
+TEST(KernelFast, FloatExpMatchesStdExp) {
+    namespace simd = wcsph::kernels::simd;
+    using V = simd::Vf<8>;
+    double worst = 0;
+    for (int i = 0; i < 80000; i += 8) {
+        V x;
+        for (int l = 0; l < 8; ++l) {
+            x[l] = static_cast<float>(-87.0 * (i + l) / 80000.0); // down to the clamp
+        }
+        const V e = wcsph::kernels::expNonPositive(x);
+        for (int l = 0; l < 8; ++l) {
+            const double ref = std::exp(static_cast<double>(x[l]));
+            worst = std::max(worst, std::abs(e[l] - ref) / ref);
+        }
+    }
+    EXPECT_LT(worst, 2.5e-7) << "largest relative error " << worst;
+}
+
+// The float forms of both kernels (constants rounded to float) against the double ones:
+// within a few float ulp of W(0) and F(0) over the support, 0 beyond it.
+TEST(KernelFast, FloatFormsMatchDouble) {
+    namespace simd = wcsph::kernels::simd;
+    using V = simd::Vf<8>;
+    const RenormalisedGaussian g(0.0013);
+    const wcsph::kernels::WendlandC2 w(0.002);
+    auto check = [](const auto& K) {
+        const double w0 = K.W(0), f0 = std::abs(K.F(1e-14));
+        for (int i = 0; i < 1200; i += 8) {
+            V r2;
+            for (int l = 0; l < 8; ++l) {
+                r2[l] = static_cast<float>(K.support2() * (i + l) / 1000.0);
+            }
+            const V Wf = K.WIn(r2), Ff = K.FIn(r2);
+            for (int l = 0; l < 8; ++l) {
+                const double r2d = r2[l];
+                EXPECT_NEAR(Wf[l], K.WIn(r2d), 1e-6 * w0) << i + l;
+                EXPECT_NEAR(Ff[l], K.FIn(r2d), 1e-6 * f0) << i + l;
+            }
+        }
+    };
+    check(g);
+    check(w);
+}
+
+// Relative positions for the float lanes: the difference is taken in double and rounded
+// once, so two points 1 m from the origin and 1e-3 apart differ by float(1e-3) exactly.
+TEST(KernelFast, FloatRelativePositionsRoundTheDifference) {
+    namespace simd = wcsph::kernels::simd;
+    double x[8];
+    for (int l = 0; l < 8; ++l) {
+        x[l] = 1.0 + 1e-3 * (l + 1) + 1e-9 * l;
+    }
+    const double xi = 1.0;
+    const auto d = simd::differenceFrom<simd::Vf<8>>(xi, x);
+    for (int l = 0; l < 8; ++l) {
+        EXPECT_EQ(d[l], static_cast<float>(xi - x[l])) << l;
+    }
+}
+
 TEST(KernelFast, InSupportFormsMatch) {
     const RenormalisedGaussian g(0.0013);
     const wcsph::kernels::WendlandC2 w(0.002);
