@@ -1,7 +1,8 @@
 /// \file StepBench.cpp
 /// \brief One full symplectic step of WcsphScheme (stableDeltaT + step: sort, walls, buffers,
 /// two force evaluations, integration) on the still-water channel of StillChannel.hpp,
-/// N = 1e4, 1e5, 1e6 fluid particles, 1 and 2 OpenMP threads.
+/// N = 1e4, 1e5, 1e6 fluid particles, 1 and 2 OpenMP threads; BM_Step runs the default
+/// (pairPrecision single), BM_StepDoublePairs the double loops at 1e5.
 ///
 /// Counters: particle-steps/s (fluid particles times steps per wall second, the solver's own
 /// unit), interactions/s (WcsphScheme::interactions(): one particle seeing one neighbour in
@@ -16,10 +17,11 @@ namespace {
 
 using namespace wcsph;
 
-void BM_Step(benchmark::State& state) {
+void runSteps(benchmark::State& state, bool singlePairs) {
     const int threads = static_cast<int>(state.range(1));
     omp_set_num_threads(threads);
     bench::StillChannel c = bench::makeStillChannel(state.range(0));
+    c.params.singlePairs = singlePairs;
     boundaries::OpenBoundaries open(c.openParams);
     solvers::WcsphScheme scheme(c.params, c.set, &open);
     double time = 0;
@@ -49,6 +51,11 @@ void BM_Step(benchmark::State& state) {
     state.counters["threads"] = threads;
 }
 
+/// The default scheme (pairPrecision single since issue 14).
+void BM_Step(benchmark::State& state) { runSteps(state, true); }
+/// pairPrecision double: the 4-double loops, for the comparison in one build.
+void BM_StepDoublePairs(benchmark::State& state) { runSteps(state, false); }
+
 // Wall-clock time (OpenMP). The 1e6 case runs a fixed 3 steps per repetition (~1 s each).
 BENCHMARK(BM_Step)
     ->ArgNames({"N", "threads"})
@@ -61,6 +68,13 @@ BENCHMARK(BM_Step)
     ->ArgsProduct({{1000000}, {1, 2}})
     ->UseRealTime()
     ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_StepDoublePairs)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{100000}, {1, 2}})
+    ->UseRealTime()
+    ->MinTime(1.0)
     ->Unit(benchmark::kMillisecond);
 
 } // namespace

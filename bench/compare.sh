@@ -16,13 +16,20 @@
 #    are listed as absent there.
 # The worktree and its build are removed at the end; the JSON of every run is kept in
 # <build>/compare/<date>-<rev>/ for inspection.
+# 4. With WCSPH_BENCH_TUTORIAL=<tutorial folder, relative to the repository> (e.g.
+#    tutorials/hydraulicJump/fullJump), both builds also build wcsphFoam and jumpGenerate,
+#    and each round runs that tutorial's first WCSPH_BENCH_TUTORIAL_END seconds (2) at
+#    WCSPH_BENCH_THREADS threads (all cores) through bench/tutorialBench.sh, each side from
+#    its own tree's copy of the tutorial: the solver's wall time on the real particle mix.
+#    WCSPH_BENCH_TUTORIAL_SCHEMES appends one sphSchemes line to the current side only.
 #
 # Environment: WCSPH_BENCH_ROUNDS (5), WCSPH_BENCH_BUILD, WCSPH_BENCH_CMAKE_ARGS, JOBS,
-# KEEP_WORKTREE=1 (keep the temporary worktree for a rerun or a look).
+# KEEP_WORKTREE=1 (keep the temporary worktree for a rerun or a look), WCSPH_BENCH_PROGRAMS
+# (the benchmark programs to run, e.g. "StepBench"; "none": only the tutorial).
 set -euo pipefail
 
 if [ $# -lt 1 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-    sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+    sed -n '2,30p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
     exit 2
 fi
 rev=$1
@@ -72,7 +79,20 @@ configure_and_build() {
         echo "compare.sh: building the benchmarks of $label failed" >&2
         exit 1
     fi
+    if [ -n "$tutorial" ]; then
+        if ! cmake --build "$bld" -j"$jobs" --target wcsphFoam jumpGenerate; then
+            echo "compare.sh: building the applications of $label failed" >&2
+            exit 1
+        fi
+        mkdir -p "$bld/tutorialBin"
+        local app exe
+        for app in wcsphFoam jumpGenerate; do
+            exe=$(find "$bld/applications" -name "$app" -type f -perm -u+x | head -1)
+            ln -sf "$exe" "$bld/tutorialBin/$app"
+        done
+    fi
 }
+tutorial=${WCSPH_BENCH_TUTORIAL:-}
 
 git -C "$root" worktree add --detach "$tmp/tree" "$old" > /dev/null
 oldBuild=$tmp/build
@@ -87,6 +107,13 @@ configure_and_build "$root" "$newBuild" "current tree" || {
 programs() { # the benchmark programs of a build folder, by name
     local d=$1/bench
     [ -d "$d" ] || return 0
+    if [ -n "${WCSPH_BENCH_PROGRAMS:-}" ]; then
+        local p
+        for p in $WCSPH_BENCH_PROGRAMS; do
+            [ "$p" = none ] || [ ! -x "$d/$p" ] || echo "$p"
+        done
+        return 0
+    fi
     for exe in "$d"/*Bench; do
         [ -x "$exe" ] && basename "$exe"
     done
@@ -110,6 +137,20 @@ for ((r = 1; r <= rounds; ++r)); do
                 --benchmark_out_format=json "$@" > /dev/null 2>> "$out/stderr.log"
         done
     done
+    if [ -n "$tutorial" ]; then
+        for side in old new; do
+            if [ $side = old ]; then
+                [ $haveOld = 1 ] || continue
+                tree=$tmp/tree bld=$oldBuild extra=
+            else
+                tree=$root bld=$newBuild extra=${WCSPH_BENCH_TUTORIAL_SCHEMES:-}
+            fi
+            echo "== round $r/$rounds: $side tutorial $tutorial"
+            bash "$root/bench/tutorialBench.sh" "$tree/$tutorial" "$bld/tutorialBin" \
+                "${WCSPH_BENCH_TUTORIAL_END:-2}" "${WCSPH_BENCH_THREADS:-$(nproc)}" "$extra" \
+                | tee -a "$out/$side-tutorial.txt"
+        done
+    fi
 done
 
 python3 - "$out" "$short" <<'EOF'
@@ -155,4 +196,21 @@ for n in names:
         print("%-*s  %14s  %12s  %17.3f" % (width, n, fmt(mo), fmt(mc), mc / mo))
 print("\nmedian wall time over %d rounds per side; JSON in %s"
       % (max([len(v) for s in times.values() for v in s.values()] + [0]), out))
+
+# The tutorial runs (WCSPH_BENCH_TUTORIAL): wall time of wcsphFoam, per side.
+tut = {}
+for side in ("old", "new"):
+    path = os.path.join(out, side + "-tutorial.txt")
+    if os.path.exists(path):
+        with open(path) as f:
+            words = [l.split() for l in f if l.startswith("tutorial ")]
+        tut[side] = [float(w[w.index("wall") + 1]) for w in words]
+if tut:
+    print("\ntutorial %s: wcsphFoam wall time, median (all rounds)" % os.environ.get("WCSPH_BENCH_TUTORIAL", ""))
+    for side in ("old", "new"):
+        if side in tut:
+            print("  %-7s %8.1f s   (%s)" % ("old " + rev if side == "old" else "current",
+                  statistics.median(tut[side]), " ".join("%.1f" % t for t in tut[side])))
+    if "old" in tut and "new" in tut:
+        print("  old/current: %.2f times faster" % (statistics.median(tut["old"]) / statistics.median(tut["new"])))
 EOF

@@ -5,7 +5,7 @@
 ///
 ///   stepDriver channel N STEPS [THREADS]  still-water channel of StillChannel.hpp, N fluid
 ///                                          particles; prints throughput, peak RSS, state hash
-///   stepDriver tank DX TIME [THREADS [single]]
+///   stepDriver tank DX TIME [THREADS [single|double [PAIRS]]]
 ///                                          closed hydrostatic tank (L = 0.4 m, H = 0.2 m),
 ///                                          run to TIME s; prints rms |u|/sqrt(gH), the bed
 ///                                          pressure / rho0 g H, the mass-weighted mean
@@ -13,7 +13,9 @@
 ///                                          hash; 'single' runs with fieldPrecision single
 ///                                          (U, rho, p stored as float). Every TIME/10 s it
 ///                                          also prints the share of fluid particles whose
-///                                          rho did not change in that step
+///                                          rho did not change in that step.
+///                                          PAIRS: single (the default) or double, the
+///                                          arithmetic of the pair loops (pairPrecision)
 /// Not one of the *Bench programs: run.sh and compare.sh do not run it.
 
 #include "StillChannel.hpp"
@@ -61,7 +63,7 @@ double peakRssMiB() {
 
 int usage() {
     std::cerr << "usage: stepDriver channel N STEPS [THREADS]\n"
-                 "       stepDriver tank DX TIME [THREADS [single|double]]\n";
+                 "       stepDriver tank DX TIME [THREADS [single|double [PAIRS: single|double]]]\n";
     return 2;
 }
 
@@ -133,7 +135,7 @@ TankFigures tankFigures(const ParticleSet& ps, double dx, double depth) {
     return f;
 }
 
-int runTank(double dx, double endTime, bool single) {
+int runTank(double dx, double endTime, bool single, bool singlePairs) {
     generation::TankSpec t;
     t.dx = dx;
     t.length = 0.4;
@@ -149,6 +151,7 @@ int runTank(double dx, double endTime, bool single) {
     p.hi = box.max;
     p.minDeltaT = 1e-6 * p.cfl * p.h / p.eos.c0;
     p.singleFields = single;
+    p.singlePairs = singlePairs;
     solvers::WcsphScheme scheme(p, ps);
     double time = 0;
     long steps = 0;
@@ -184,8 +187,9 @@ int runTank(double dx, double endTime, bool single) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const TankFigures f = tankFigures(ps, dx, t.depth);
-    std::printf("tank dx %g, t %.4f s, %ld steps, %zu fluid, fields %s, wall %.2f s\n", dx, time,
-                steps, f.n, single ? "single" : "double", wall);
+    std::printf("tank dx %g, t %.4f s, %ld steps, %zu fluid, fields %s, pairs %s, wall %.2f s\n",
+                dx, time, steps, f.n, single ? "single" : "double",
+                singlePairs ? "single" : "double", wall);
     std::printf("rms|u|/sqrt(gH) %.6e  bed p/(rho0 g H) %.8f  top+dx/2-H %.6e m  "
                 "mean(rho-rho0) %.6e kg/m3\n",
                 f.rms, f.bed, f.surface, f.drho);
@@ -211,7 +215,11 @@ int main(int argc, char** argv) {
             if (argc > 5 && !single && std::strcmp(argv[5], "double") != 0) {
                 return usage();
             }
-            return runTank(std::atof(argv[2]), std::atof(argv[3]), single);
+            const bool pairsDouble = argc > 6 && std::strcmp(argv[6], "double") == 0;
+            if (argc > 6 && !pairsDouble && std::strcmp(argv[6], "single") != 0) {
+                return usage();
+            }
+            return runTank(std::atof(argv[2]), std::atof(argv[3]), single, !pairsDouble);
         }
     } catch (const std::exception& e) {
         std::cerr << "stepDriver: " << e.what() << "\n";

@@ -211,7 +211,8 @@ void SolverOutput::printSummary(const solvers::WcsphScheme& scheme) const {
               << " particle-steps/s, " << scheme.interactions() / std::max(wall, 1e-9)
               << " neighbour interactions/s (" << omp_get_max_threads() << " threads)\n"
               << "    time shares: neighbour search " << share(tm.neighbours) << ", forces "
-              << share(tm.forces) << ", boundaries " << share(tm.boundaries)
+              << share(tm.forces) << ", boundaries " << share(tm.boundaries) << " (walls "
+              << share(tm.walls) << ")"
               << ", integration " << share(tm.integration)
               << (settings_.scheme.shifting.active ? ", shifting " + share(tm.shifting) : "")
               << ", I/O " << share(ioSeconds_)

@@ -51,7 +51,8 @@ struct SchemeParams {
 struct SchemeTimers {
     double neighbours = 0;
     double forces = 0;
-    double boundaries = 0;
+    double boundaries = 0; ///< buffers, wall update, packing, state checks
+    double walls = 0;      ///< the ghost-wall update alone (part of 'boundaries')
     double integration = 0;
     double shifting = 0;
 };

@@ -104,7 +104,10 @@ void WcsphScheme::imposeBoundaries() {
     // read it.
     precision_.store(ps_);
     pairs_.pack(ps_);
-    loops_->walls(ps_, pairs_, cells_, wallIndex_);
+    {
+        const ScopedTimer walls(timers_.walls);
+        loops_->walls(ps_, pairs_, cells_, wallIndex_);
+    }
     precision_.store(ps_, wallIndex_);
     pairs_.repack(ps_, wallIndex_);
 }
