@@ -120,7 +120,8 @@ check Fr3.00 Fr1Imposed 3
 grep -q unknownKey "$out" && fail "an unknown report key reached the table"
 # The estimate column: 5000 fluid particles, c0 10, dx 2 mm, template controlDict and
 # sphSchemes (flowThroughs endTime is not set here: the template's 16 s, CFL 0.2, shifting):
-# dt = 0.2 (4/3) 0.002 / 10 = 5.333e-5 s, 3e5 steps, 1.5e9 x 1.6 / 9.5e5 = 2526 s.
+# dt = 0.2 (4/3) 0.002 / 10 = 5.333e-5 s, 3e5 steps, 1.5e9 x shiftingCost / particleStepsPerThread
+# (etc/throughput).
 cp "$sweep/template/system/controlDict" "$sweep/template/system/sphSchemes" "$sweep/Fr3.00/" 2> /dev/null
 mkdir -p "$sweep/Fr3.00/system" && mv "$sweep/Fr3.00/controlDict" "$sweep/Fr3.00/sphSchemes" "$sweep/Fr3.00/system/"
 writeSweepSummary "$sweep/Fr3.00"
