@@ -1,6 +1,7 @@
 #include "solvers/wcsph/PairLoops.hpp"
 
 #include "boundaries/walls/GhostWalls.hpp"
+#include "core/Error.hpp"
 #include "solvers/wcsph/ParticleShifting.hpp"
 #include "sph/neighbours/NeighbourLoop.hpp"
 
@@ -33,6 +34,7 @@ public:
 
     ForceMax forces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                     sph::ParticleRates& rates) const override {
+        requireFloatCopies(a);
         const FluidForces<Kernel, single> body{a,  cells, kind, K_, fc_, rates.acceleration.data(),
                                        rates.densityRate.data()};
         return force_(body, static_cast<std::ptrdiff_t>(a.size()));
@@ -40,6 +42,7 @@ public:
 
     void walls(ParticleSet& ps, const PairArrays& a, const CellList& cells,
                const std::vector<std::uint32_t>& walls) const override {
+        requireFloatCopies(a);
         const boundaries::GhostWallUpdate<Kernel, single> body{ps, a, cells, K_, wp_, walls.data()};
         wall_(body, static_cast<std::ptrdiff_t>(walls.size()));
     }
@@ -92,6 +95,14 @@ public:
     Scalar support2() const override { return K_.support2(); }
 
 private:
+    /// The float loops read PairArrays' float copies: packed only with PairArrays::single.
+    static void requireFloatCopies(const PairArrays& a) {
+        if (single && !a.single && a.size() > 0) {
+            throw Error("pair loops: pairPrecision single needs the float copies (PairArrays "
+                        "packed with single = true)");
+        }
+    }
+
     Kernel K_;
     sph::FluidPairParams<double> fc_;
     boundaries::WallParams wp_;
