@@ -8,7 +8,7 @@
 /// Both loops are the solver's: for each fluid particle, the 3 contiguous row ranges of a
 /// CellList (cell = support + skin, 4 columns), branch-free over 256-bit vectors of candidates
 /// (4 doubles or 8 floats), masked beyond the support, exp by Cody-Waite reduction and a
-/// polynomial (double: the solver's kernels::expNonPositive, degree 13, 1 ulp; float: degree 7,
+/// polynomial (kernels::expNonPositive, the solver's: double degree 13, 1 ulp; float degree 7,
 /// truncation 5e-9, below float's 6e-8 ulp). Both are compiled for x86-64-v3 (AVX2 + FMA) when
 /// the CPU has it, for baseline x86-64 otherwise, in the same way. The float loop reads float
 /// copies of everything, positions included: it is the upper bound of the gain (a solver that
@@ -42,7 +42,6 @@ using namespace wcsph;
 
 using Vd4 = kernels::simd::Vd<4>;
 using Vf8 = kernels::simd::Pack<float, 8>::V;
-using Vj8 = kernels::simd::Pack<float, 8>::I;
 
 /// The vector type of one precision: 256 bits of T.
 template <class T> struct Vec;
@@ -53,30 +52,8 @@ template <> struct Vec<float> {
     using V = Vf8;
 };
 
-/// exp(x), x <= 0, float lanes: the same method as kernels::expNonPositive with float
-/// constants and a degree-7 polynomial.
-[[gnu::always_inline]] inline Vf8 expNonPositiveF(Vf8 x) {
-    constexpr float log2e = 1.44269504f;
-    constexpr float ln2Hi = 0.693145752f; // ln2 with the low 12 bits zero
-    constexpr float ln2Lo = 1.42860677e-6f;
-    constexpr float shifter = 0x1.8p23f;
-    x = x > -87.0f ? x : Vf8{} - 87.0f;
-    const Vf8 kShifted = x * log2e + shifter;
-    const Vf8 k = kShifted - shifter;
-    const Vf8 r = (x - k * ln2Hi) - k * ln2Lo;
-    Vf8 e = Vf8{} + 1.0f / 5040.0f;
-    e = e * r + 1.0f / 720.0f;
-    e = e * r + 1.0f / 120.0f;
-    e = e * r + 1.0f / 24.0f;
-    e = e * r + 1.0f / 6.0f;
-    e = e * r + 0.5f;
-    e = e * r + 1.0f;
-    e = e * r + 1.0f;
-    const Vj8 scale = (Vj8)kShifted << 23;
-    return (Vf8)((Vj8)e + scale);
-}
 [[gnu::always_inline]] inline Vd4 expOf(Vd4 x) { return kernels::expNonPositive(x); }
-[[gnu::always_inline]] inline Vf8 expOf(Vf8 x) { return expNonPositiveF(x); }
+[[gnu::always_inline]] inline Vf8 expOf(Vf8 x) { return kernels::expNonPositive(x); }
 
 /// The pair arrays in precision T, padded by 8 values.
 template <class T> struct Arrays {

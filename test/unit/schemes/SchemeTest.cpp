@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -50,11 +51,17 @@ Vector2 totalMomentum(const ParticleSet& ps) {
     return m;
 }
 
-} // namespace
+/// What the isolated patch's momentum did over 50 steps: |m(50) - m(0)| and the scale
+/// SUM m |u| it is compared with.
+struct MomentumDrift {
+    double drift;
+    double scale;
+    std::uint64_t interactions;
+};
 
-// An isolated patch of fluid with random velocities, no walls, no gravity: the pair forces
-// are antisymmetric, so the total momentum must stay constant to round-off.
-TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
+/// A 20 x 20 patch of fluid with random velocities and densities, no walls, no gravity,
+/// stepped 50 times with the double or the float pair loops.
+MomentumDrift isolatedPatchDrift(bool singlePairs) {
     const double dx = 0.001;
     ParticleSet ps;
     std::mt19937 rng(42);
@@ -75,7 +82,7 @@ TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
     p.lo = Vector2(-0.05, -0.05);
     p.hi = Vector2(0.07, 0.07);
     p.densityBand = 0.5;
-    p.singlePairs = false; // double loops: conservation to 1e-12 (float: the test below)
+    p.singlePairs = singlePairs;
     solvers::WcsphScheme scheme(p, ps);
     const Vector2 m0 = totalMomentum(ps);
     double scale = 0;
@@ -86,9 +93,18 @@ TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
         const double dt = scheme.stableDeltaT(0);
         scheme.step(dt);
     }
-    const Vector2 m1 = totalMomentum(ps);
-    EXPECT_LT((m1 - m0).norm(), 1e-12 * scale) << "momentum drift " << (m1 - m0).transpose();
-    EXPECT_GT(scheme.interactions(), 0u);
+    return {(totalMomentum(ps) - m0).norm(), scale, scheme.interactions()};
+}
+
+} // namespace
+
+// An isolated patch of fluid with random velocities, no walls, no gravity: the pair forces
+// are antisymmetric, so the total momentum must stay constant to round-off (double loops:
+// 1e-12; the float loops: the test further down).
+TEST(WcsphScheme, IsolatedPatchConservesMomentum) {
+    const MomentumDrift m = isolatedPatchDrift(false);
+    EXPECT_LT(m.drift, 1e-12 * m.scale) << "momentum drift " << m.drift;
+    EXPECT_GT(m.interactions, 0u);
 }
 
 // Hydrostatic tank at rest: velocities stay small and the bottom pressure hydrostatic.
@@ -613,39 +629,8 @@ TEST(WcsphScheme, FloatPairLoopsConserveMomentumToFloatRoundOff) {
     if (sph::simdWidth() != 4) {
         GTEST_SKIP() << "no AVX2: pairPrecision single runs the double loops";
     }
-    const double dx = 0.001;
-    ParticleSet ps;
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<double> du(-0.1, 0.1);
-    Label id = 0;
-    for (int i = 0; i < 20; ++i) {
-        for (int j = 0; j < 20; ++j) {
-            const double rho = 1000 + du(rng) * 10;
-            ps.add(Vector2((i + 0.5) * dx, (j + 0.5) * dx), Vector2(du(rng), du(rng)), rho,
-                   100 * (rho - 1000), 1000 * dx * dx, ParticleKind::fluid, id++);
-        }
-    }
-    solvers::SchemeParams p;
-    p.dx = dx;
-    p.h = 4.0 / 3.0 * dx;
-    p.eos.c0 = 10;
-    p.g = Vector2::Zero();
-    p.lo = Vector2(-0.05, -0.05);
-    p.hi = Vector2(0.07, 0.07);
-    p.densityBand = 0.5;
-    p.singlePairs = true;
-    solvers::WcsphScheme scheme(p, ps);
-    const Vector2 m0 = totalMomentum(ps);
-    double scale = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        scale += ps.mass[i] * ps.velocity[i].norm();
-    }
-    for (int s = 0; s < 50; ++s) {
-        const double dt = scheme.stableDeltaT(0);
-        scheme.step(dt);
-    }
-    const Vector2 m1 = totalMomentum(ps);
-    RecordProperty("relativeDrift", std::to_string((m1 - m0).norm() / scale));
-    EXPECT_LT((m1 - m0).norm(), 1e-6 * scale) << "momentum drift " << (m1 - m0).transpose();
-    EXPECT_GT((m1 - m0).norm(), 0.0) << "float round-off should show (or the loops are double)";
+    const MomentumDrift m = isolatedPatchDrift(true);
+    RecordProperty("relativeDrift", std::to_string(m.drift / m.scale));
+    EXPECT_LT(m.drift, 1e-6 * m.scale) << "momentum drift " << m.drift;
+    EXPECT_GT(m.drift, 0.0) << "float round-off should show (or the loops are double)";
 }
