@@ -8,6 +8,7 @@
 #include "particles/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "sph/neighbours/Candidates.hpp"
+#include "sph/neighbours/CompactedCandidates.hpp"
 #include "sph/physics/FluidPair.hpp"
 
 #include <algorithm>
@@ -35,7 +36,9 @@ struct ForceMax {
 /// single: the AVX2 path runs 8 float lanes (sphSchemes pairPrecision single): relative
 /// positions, the state of the neighbours (PairArrays' float copies, density as rho - rho0)
 /// and the pair terms in float, the lane sums and the rates in double. The other paths
-/// (scalar, 2-wide) stay double.
+/// (scalar, 2-wide) stay double. The float path packs each particle's neighbours first
+/// (CompactedCandidates.hpp), so the pair terms run on full vectors; 'compacted' = false
+/// keeps the masked float loop (for comparisons: WCSPH_FLOAT_LOOP=masked).
 template <class Kernel, bool single = false> struct FluidForces {
     using Result = ForceMax;
     static constexpr bool hasScalar = true;
@@ -48,10 +51,17 @@ template <class Kernel, bool single = false> struct FluidForces {
     sph::FluidPairParams<double> c;
     Vector2* acc;  ///< out: acceleration [m/s2]
     Scalar* drho;  ///< out: density rate [kg/(m3 s)]
+    bool compacted = true; ///< float path: pack the neighbours, then the pair terms
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, ForceMax& m) const {
         if constexpr (single && W == 4) {
+#if WCSPH_COMPACTED_LOOPS
+            if (compacted) {
+                runCompacted(i0, i1, m);
+                return;
+            }
+#endif
             runLanes<kernels::simd::Vf<8>>(i0, i1, m);
         } else {
             runLanes<std::conditional_t<W == 1, double, kernels::simd::Vd<W>>>(i0, i1, m);
@@ -116,6 +126,54 @@ template <class Kernel, bool single = false> struct FluidForces {
             m.count += count;
         }
     }
+
+#if WCSPH_COMPACTED_LOOPS
+    /// The float path in two passes: each particle's neighbours packed (relative position,
+    /// r^2, V, u, rho - rho0, p), then the kernel and the pair terms on full vectors. Its
+    /// own function with the AVX2 target: the packing uses AVX2 intrinsics, which cannot be
+    /// inlined into the generic template above (it is compiled for every width).
+    [[gnu::target("arch=x86-64-v3"), gnu::noinline]] void
+    runCompacted(std::ptrdiff_t i0, std::ptrdiff_t i1, ForceMax& m) const {
+        namespace simd = kernels::simd;
+        using T = simd::Vf<8>;
+        const Kernel Kl = K; // a local copy: its constants stay in registers
+        const sph::FluidPairParams<float> ce = sph::singlePrecision(c);
+        const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+        const float* const fields[5] = {a.fvol.data(), a.fux.data(), a.fuy.data(),
+                                        a.fdrho.data(), a.fp.data()};
+        sph::CompactedNeighbours<5> buf;
+        for (std::ptrdiff_t i = i0; i < i1; ++i) {
+            if (kind[i] != ParticleKind::fluid) {
+                acc[i].setZero();
+                drho[i] = 0;
+                continue;
+            }
+            const double xi = a.x[i], yi = a.y[i];
+            const sph::PairState<double> si = stateDouble(i);
+            const sph::PairState<float> se{static_cast<float>(si.ux), static_cast<float>(si.uy),
+                                           static_cast<float>(si.rho - a.rhoRef),
+                                           static_cast<float>(si.p)};
+            sph::FluidSums<T> s;
+            const std::uint64_t count = sph::forEachNeighbourCompacted<5, true>(
+                cells, Vector2(xi, yi), xi, yi, pos, ce.s2, fields, buf,
+                [&](T rx, T ry, T r2, const T (&f)[5], auto in) __attribute__((always_inline)) {
+                    // grad_i W_ij V_j = rIJ FV; padding lanes have V = 0 and are masked.
+                    const T FV = simd::keep(Kl.FIn(r2) * f[0], in);
+                    sph::fluidPair(se, sph::PairState<T>{f[1], f[2], f[3], f[4]}, rx, ry, r2, FV,
+                                   in, ce, s);
+                });
+            const sph::FluidSums<double> sum = sph::laneSumsDouble(s);
+            const sph::FluidRates<double> r = sph::fluidRates(si, sum, c);
+            const Vector2 acc1(r.ax, r.ay);
+            acc[i] = acc1;
+            drho[i] = r.drho;
+            m.a2 = std::max(m.a2, acc1.squaredNorm());
+            m.visc = std::max(m.visc, c.h * sum.piMax);
+            m.u2 = std::max(m.u2, si.ux * si.ux + si.uy * si.uy);
+            m.count += count;
+        }
+    }
+#endif
 
     [[gnu::always_inline]] sph::PairState<double> stateDouble(std::size_t i) const {
         return {a.ux[i], a.uy[i], a.rho[i], a.p[i]};

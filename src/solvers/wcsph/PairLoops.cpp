@@ -5,6 +5,9 @@
 #include "solvers/wcsph/ParticleShifting.hpp"
 #include "sph/neighbours/NeighbourLoop.hpp"
 
+#include <cstdlib>
+#include <string_view>
+
 namespace wcsph::solvers {
 
 namespace {
@@ -26,17 +29,26 @@ sph::FluidPairParams<double> fluidPairParams(const SchemeParams& p, Scalar suppo
     return c;
 }
 
+/// The float force loop in two passes (pack the neighbours, then the pairs) unless
+/// WCSPH_FLOAT_LOOP=masked asks for the one-pass masked loop: a switch for benchmarks and
+/// comparisons (bench/README.md), read once per solver.
+bool compactedFloatLoops() {
+    const char* env = std::getenv("WCSPH_FLOAT_LOOP");
+    return !(env && std::string_view(env) == "masked");
+}
+
 template <class Kernel, bool single> class KernelPairLoops final : public PairLoops {
 public:
     explicit KernelPairLoops(const SchemeParams& p)
         : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip},
-          shifting_(p.shifting), h_(p.h), c0_(p.eos.c0), dx_(p.dx) {}
+          shifting_(p.shifting), h_(p.h), c0_(p.eos.c0), dx_(p.dx),
+          compacted_(compactedFloatLoops()) {}
 
     ForceMax forces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                     sph::ParticleRates& rates) const override {
         requireFloatCopies(a);
-        const FluidForces<Kernel, single> body{a,  cells, kind, K_, fc_, rates.acceleration.data(),
-                                       rates.densityRate.data()};
+        const FluidForces<Kernel, single> body{a,   cells, kind, K_, fc_, rates.acceleration.data(),
+                                               rates.densityRate.data(), compacted_};
         return force_(body, static_cast<std::ptrdiff_t>(a.size()));
     }
 
@@ -110,6 +122,7 @@ private:
     sph::NeighbourLoop<boundaries::GhostWallUpdate<Kernel, single>> wall_;
     sph::ShiftingParams shifting_;
     Scalar h_, c0_, dx_;
+    bool compacted_; ///< the float force loop packs the neighbours first (CompactedCandidates.hpp)
     sph::NeighbourLoop<ParticleShifting<Kernel>> shiftSumLoop_;
     sph::NeighbourLoop<SurfaceBandShift> shiftBand_;
     sph::NeighbourLoop<ShiftDivergence<Kernel>> shiftDiv_;

@@ -582,6 +582,77 @@ TEST(WcsphScheme, FloatPairLoopsAgreeWithDouble) {
     EXPECT_NEAR(mf.visc, md.visc, 1e-6 * md.visc);
 }
 
+// The float force loop packs each particle's neighbours before the pair terms
+// (sph/neighbours/CompactedCandidates.hpp); WCSPH_FLOAT_LOOP=masked runs the one-pass masked
+// float loop instead. Both must find the same neighbours and give the same rates to float's
+// round-off (the lanes hold other neighbours, so the float sums round differently), and the
+// packed loop must give the same rates from one run to the next.
+TEST(WcsphScheme, PackedFloatForceLoopAgreesWithMasked) {
+    if (sph::simdWidth() != 4) {
+        GTEST_SKIP() << "no AVX2: pairPrecision single runs the double loops";
+    }
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> du(-0.01, 0.01);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) {
+            ps.velocity[i] = Vector2(du(rng), du(rng));
+        }
+    }
+    solvers::SchemeParams pf = coarseTankParams(false);
+    pf.singlePairs = true;
+    ::setenv("WCSPH_FLOAT_LOOP", "masked", 1);
+    const auto masked = solvers::makePairLoops(pf);
+    ::unsetenv("WCSPH_FLOAT_LOOP");
+    const auto packed = solvers::makePairLoops(pf);
+    CellList cells(pf.lo, pf.hi, packed->support() + pf.skin * pf.h, 4);
+    cells.build(ps.position);
+    ps.permute(cells.order());
+    std::vector<std::uint32_t> walls;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::wall) {
+            walls.push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    PairArrays a;
+    a.single = true;
+    a.rhoRef = pf.eos.rho0;
+    a.pack(ps);
+    packed->walls(ps, a, cells, walls);
+    a.pack(ps);
+    sph::ParticleRates rm, rp, rp2;
+    rm.resize(ps.size());
+    rp.resize(ps.size());
+    rp2.resize(ps.size());
+    const solvers::ForceMax mm = masked->forces(a, cells, ps.kind.data(), rm);
+    const solvers::ForceMax mp = packed->forces(a, cells, ps.kind.data(), rp);
+    packed->forces(a, cells, ps.kind.data(), rp2);
+    EXPECT_EQ(mm.count, mp.count);
+    EXPECT_GT(mp.count, 40 * ps.count(ParticleKind::fluid));
+    double da = 0, dr = 0, rMax = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        EXPECT_EQ(rp.acceleration[i], rp2.acceleration[i]) << i;
+        EXPECT_EQ(rp.densityRate[i], rp2.densityRate[i]) << i;
+        if (ps.kind[i] == ParticleKind::fluid) {
+            da = std::max(da, (rm.acceleration[i] - rp.acceleration[i]).norm());
+            dr = std::max(dr, std::abs(rm.densityRate[i] - rp.densityRate[i]));
+            rMax = std::max(rMax, std::abs(rm.densityRate[i]));
+        } else {
+            EXPECT_EQ(rp.acceleration[i], Vector2::Zero()) << i;
+            EXPECT_EQ(rp.densityRate[i], 0.0) << i;
+        }
+    }
+    // The same bounds as float against double (FloatPairLoopsAgreeWithDouble): both sides
+    // are float sums of the same pairs in another order.
+    EXPECT_LT(da, 4e-5) << da;
+    EXPECT_LT(dr, 1e-6 * rMax) << dr;
+    EXPECT_GT(da + dr, 0.0) << "both loops ran the same code: WCSPH_FLOAT_LOOP not read?";
+    EXPECT_NEAR(mp.visc, mm.visc, 1e-6 * mm.visc);
+    std::printf("packed - masked float force loop: |da| max %.3g m/s2, |drho/dt| max %.3g "
+                "(largest %.3g)\n", da, dr, rMax);
+}
+
 // Five steps of the moving tank: the float loops are bitwise reproducible, and the state
 // follows the double loops to round-off, except where a pair moves across the support radius
 // within the float cut's widening (5e-7 of the radius): such a pair counts in one loop and not
