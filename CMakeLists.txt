@@ -34,6 +34,19 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(GSL REQUIRED)
 find_package(OpenMP REQUIRED)
+# MPI is optional: without it everything builds and runs serially; with it wcsphFoam takes
+# -parallel (mpirun). WCSPH_MPI=OFF forces the serial build on a machine that has MPI.
+option(WCSPH_MPI "Build the MPI parallel solver when MPI is found" ON)
+if(WCSPH_MPI)
+    find_package(MPI COMPONENTS CXX QUIET)
+    if(NOT MPI_CXX_FOUND)
+        message(STATUS "MPI not found: wcsphFoam -parallel is not built (apt-get install "
+                       "libopenmpi-dev openmpi-bin, or ./Allwmake, to add it)")
+        set(WCSPH_MPI OFF)
+    else()
+        message(STATUS "MPI found: wcsphFoam -parallel is built")
+    endif()
+endif()
 
 # Applications install into <project>/bin, like OpenFOAM's platforms/bin.
 if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
@@ -53,6 +66,7 @@ add_subdirectory(src/io/fields)
 add_subdirectory(src/sph)
 add_subdirectory(src/boundaries)
 add_subdirectory(src/solvers/wcsph)
+add_subdirectory(src/parallel)
 add_subdirectory(src/sampling)
 
 # Applications.
@@ -60,7 +74,9 @@ foreach(app
         applications/solvers/wcsphFoam
         applications/utilities/preProcessing/jumpGenerate
         applications/utilities/postProcessing/jumpSample
-        applications/utilities/postProcessing/particlesToVTK)
+        applications/utilities/postProcessing/particlesToVTK
+        applications/utilities/parallelProcessing/decomposePar
+        applications/utilities/parallelProcessing/reconstructPar)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
         add_subdirectory(${app})
     endif()

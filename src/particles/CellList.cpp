@@ -56,4 +56,29 @@ std::size_t CellList::build(const std::vector<Vector2>& position) {
     return outside;
 }
 
+void CellList::orderCellsBy(const std::vector<Label>& key) {
+    if (key.size() != order_.size()) {
+        throw Error("CellList::orderCellsBy: " + std::to_string(key.size()) + " keys for " +
+                    std::to_string(order_.size()) + " particles");
+    }
+    const std::size_t nCells = static_cast<std::size_t>(nx_) * ny_;
+    const auto sortRange = [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t k = b + 1; k < e; ++k) {
+            const std::uint32_t v = order_[k];
+            const Label kv = key[v];
+            std::uint32_t m = k;
+            while (m > b && key[order_[m - 1]] > kv) {
+                order_[m] = order_[m - 1];
+                --m;
+            }
+            order_[m] = v;
+        }
+    };
+    const auto n = static_cast<std::ptrdiff_t>(nCells);
+#pragma omp parallel for schedule(static) if (order_.size() > 20000)
+    for (std::ptrdiff_t c = 0; c < n; ++c) {
+        sortRange(start_[c], start_[c + 1]);
+    }
+}
+
 } // namespace wcsph

@@ -32,6 +32,12 @@ public:
     /// (they are put in the nearest border cell so that nothing is lost; the caller decides
     /// whether that is an error).
     std::size_t build(const std::vector<Vector2>& position);
+    /// Order the particles of each cell of the last build() by 'key' (ascending; the keys of
+    /// one cell must differ): the sorted order then depends on the positions and keys only,
+    /// not on the order the particles came in. With the particle ids as keys, a processor
+    /// holding part of the particles orders each cell as the serial run does. An insertion
+    /// sort per cell: a stable sort of the last step's order is nearly sorted already.
+    void orderCellsBy(const std::vector<Label>& key);
     /// Permutation from the last build(): sorted index -> original index.
     const std::vector<std::uint32_t>& order() const { return order_; }
 

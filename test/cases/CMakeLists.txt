@@ -99,6 +99,15 @@ if(TARGET jumpGenerate AND TARGET wcsphFoam AND TARGET jumpSample AND TARGET par
                      ${PROJECT_SOURCE_DIR})
     set_tests_properties(solver.kill solver.signals solver.restart solver.divergence
                          solver.determinism PROPERTIES LABELS "case;solver" TIMEOUT 600)
+    # wcsphFoam -parallel under mpirun against the serial run (only where MPI was found).
+    if(WCSPH_MPI AND TARGET decomposePar AND TARGET reconstructPar)
+        add_test(NAME solver.parallel
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solverParallel.sh ${solverArgs}
+                         $<TARGET_FILE:decomposePar> $<TARGET_FILE:reconstructPar>
+                         ${PROJECT_SOURCE_DIR})
+        set_tests_properties(solver.parallel PROPERTIES LABELS "case;solver;parallel"
+                             TIMEOUT 600)
+    endif()
 endif()
 
 # Uniform flow through both buffers: depth and discharge conserved, no particle lost.

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <numeric>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -72,7 +73,17 @@ void writeTimeFolder(const io::Time& runTime, const ParticleSet& ps,
                      const boundaries::OpenBoundaries& open) {
     const std::string name = runTime.timeName();
     io::TimeFolder tf(runTime.caseDir(), name);
-    io::writeParticles(tf.path() / "particles", ps, runTime.fieldOptions(name + "/particles"));
+    // Written in id order, not in the cell order the scheme holds: a time folder then reads
+    // the same whatever the thread count, the decomposition of a parallel run
+    // (reconstructPar merges by id) or the history of the arrays. A restart sorts by cell
+    // and id again, so this changes no result.
+    std::vector<std::uint32_t> order(ps.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return ps.id[a] < ps.id[b]; });
+    ParticleSet byId = ps;
+    byId.permute(order);
+    io::writeParticles(tf.path() / "particles", byId, runTime.fieldOptions(name + "/particles"));
     runTime.writeUniformTime(tf.path());
     fs::create_directories(tf.path() / "uniform");
     io::writeFileAtomic(tf.path() / "uniform" / "buffers", bufferDict(open));

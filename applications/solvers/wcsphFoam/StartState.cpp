@@ -109,8 +109,10 @@ void checkStartValues(const fs::path& particlesDir, const ParticleSet& ps,
 }
 
 void checkStartParticles(const io::Time& runTime, const fs::path& particlesDir,
-                         const ParticleSet& ps, const Settings& settings) {
-    const fs::path propsFile = caseFile(runTime.caseDir(), "constant/particleProperties");
+                         const ParticleSet& ps, const Settings& settings,
+                         const fs::path& caseDir) {
+    const fs::path propsFile =
+        caseFile(caseDir.empty() ? runTime.caseDir() : caseDir, "constant/particleProperties");
     const auto props = io::Dictionary::read(propsFile);
     const io::Dictionary& domain = props.subDict("domain");
     const Vector2 lo = domain.get<Vector2>("min");
@@ -148,14 +150,15 @@ void checkStartParticles(const io::Time& runTime, const fs::path& particlesDir,
 
 } // namespace
 
-ParticleSet readStartParticles(const io::Time& runTime, const Settings& settings) {
+ParticleSet readStartParticles(const io::Time& runTime, const Settings& settings,
+                               const fs::path& caseDir) {
     const fs::path dir = caseFile(runTime.caseDir(), runTime.startName() + "/particles");
     std::cout << "Reading particles from " << runTime.startName() << "/particles" << std::endl;
     ParticleSet ps = io::readParticles(dir);
     if (ps.count(ParticleKind::fluid) == 0) {
         throw Error((dir / "kind").string() + ": no fluid particles in the case");
     }
-    checkStartParticles(runTime, dir, ps, settings);
+    checkStartParticles(runTime, dir, ps, settings, caseDir);
     return ps;
 }
 

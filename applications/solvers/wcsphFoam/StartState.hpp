@@ -18,7 +18,10 @@ namespace wcsph::solver {
 /// rho0 (1 +/- densityBand), finite pressure, speed below c0, ids >= 0 and unique, wall
 /// mirror points inside the domain box). Paths in messages are as the user gave the case
 /// ("0/particles/kind"); nothing is written on a refusal.
-ParticleSet readStartParticles(const io::Time& runTime, const Settings& settings);
+/// caseDir: the case of constant/ (a parallel run reads processorN/<start> through runTime
+/// and the case's constant/); empty: runTime's case.
+ParticleSet readStartParticles(const io::Time& runTime, const Settings& settings,
+                               const std::filesystem::path& caseDir = {});
 
 /// Restore the buffer counters and the id counter from <start>/uniform/buffers when present;
 /// otherwise start the id counter after the largest id.

@@ -36,9 +36,9 @@ struct ForceMax {
 /// single: the AVX2 path runs 8 float lanes (sphSchemes pairPrecision single): relative
 /// positions, the state of the neighbours (PairArrays' float copies, density as rho - rho0)
 /// and the pair terms in float, the lane sums and the rates in double. The other paths
-/// (scalar, 2-wide) stay double. The float path packs each particle's neighbours first
-/// (CompactedCandidates.hpp), so the pair terms run on full vectors; 'compacted' = false
-/// keeps the masked float loop (for comparisons: WCSPH_FLOAT_LOOP=masked).
+/// (scalar, 2-wide) stay double. 'compacted' (WCSPH_FLOAT_LOOP=packed): the float path packs
+/// each particle's neighbours first (CompactedCandidates.hpp), so the pair terms run on full
+/// vectors; measured slower on the jump tutorial, so off by default (doc/performance.md).
 template <class Kernel, bool single = false> struct FluidForces {
     using Result = ForceMax;
     static constexpr bool hasScalar = true;
@@ -51,7 +51,7 @@ template <class Kernel, bool single = false> struct FluidForces {
     sph::FluidPairParams<double> c;
     Vector2* acc;  ///< out: acceleration [m/s2]
     Scalar* drho;  ///< out: density rate [kg/(m3 s)]
-    bool compacted = true; ///< float path: pack the neighbours, then the pair terms
+    bool compacted = false; ///< float path: pack the neighbours, then the pair terms
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, ForceMax& m) const {

@@ -29,12 +29,13 @@ sph::FluidPairParams<double> fluidPairParams(const SchemeParams& p, Scalar suppo
     return c;
 }
 
-/// The float force loop in two passes (pack the neighbours, then the pairs) unless
-/// WCSPH_FLOAT_LOOP=masked asks for the one-pass masked loop: a switch for benchmarks and
-/// comparisons (bench/README.md), read once per solver.
+/// The float force loop in two passes (pack the neighbours, then the pairs) when
+/// WCSPH_FLOAT_LOOP=packed: faster on StepBench's full channel (1.12 to 1.17 times), slower on
+/// the fullJump tutorial at 2 threads (doc/performance.md), so the one-pass masked loop is the
+/// default. A switch for benchmarks and comparisons (bench/README.md), read once per solver.
 bool compactedFloatLoops() {
     const char* env = std::getenv("WCSPH_FLOAT_LOOP");
-    return !(env && std::string_view(env) == "masked");
+    return env && std::string_view(env) == "packed";
 }
 
 template <class Kernel, bool single> class KernelPairLoops final : public PairLoops {

@@ -55,6 +55,7 @@ struct SchemeTimers {
     double walls = 0;      ///< the ghost-wall update alone (part of 'boundaries')
     double integration = 0;
     double shifting = 0;
+    double exchange = 0; ///< parallel runs: halo and migration messages, reductions
 };
 
 } // namespace wcsph::solvers

@@ -4,6 +4,8 @@
 #include "solvers/wcsph/PairLoops.hpp"
 #include "solvers/wcsph/ScopedTimer.hpp"
 
+#include <exception>
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,8 +20,8 @@ constexpr int cellColumns = 4;
 } // namespace
 
 WcsphScheme::WcsphScheme(const SchemeParams& p, ParticleSet& ps,
-                         boundaries::OpenBoundaries* open)
-    : params_(p), ps_(ps), open_(open && open->active() ? open : nullptr),
+                         boundaries::OpenBoundaries* open, DomainExchange* exchange)
+    : params_(p), ps_(ps), open_(open && open->active() ? open : nullptr), exchange_(exchange),
       loops_(makePairLoops(p)),
       cells_(p.lo, p.hi, loops_->support() + p.skin * p.h, cellColumns), integrator_(p.eos),
       precision_(p.singleFields), criteria_{p.h, p.eos.c0, p.cfl, p.skin, p.minDeltaT},
@@ -30,11 +32,59 @@ WcsphScheme::WcsphScheme(const SchemeParams& p, ParticleSet& ps,
 
 WcsphScheme::~WcsphScheme() = default;
 
+template <class F> void WcsphScheme::collectively(F&& f) {
+    if (!exchange_) {
+        f();
+        return;
+    }
+    std::exception_ptr failure;
+    try {
+        f();
+    } catch (const DivergenceError&) {
+        failure = std::current_exception();
+    }
+    const bool any = exchange_->anyAll(failure != nullptr);
+    if (failure) {
+        std::rethrow_exception(failure);
+    }
+    if (any) {
+        throw DivergenceError("the run stopped on another processor (its message says why)");
+    }
+}
+
+Scalar WcsphScheme::haloWidth(const SchemeParams& p) {
+    return 5.0 * (makePairLoops(p)->support() + p.skin * p.h);
+}
+
+Scalar WcsphScheme::haloWidth() const { return 5.0 * (loops_->support() + params_.skin * params_.h); }
+
+void WcsphScheme::reduceTotals() {
+    if (!exchange_) {
+        return;
+    }
+    double sums[2] = {static_cast<double>(particleSteps_), static_cast<double>(interactions_)};
+    exchange_->sumAll(sums, 2);
+    particleSteps_ = static_cast<std::uint64_t>(sums[0]);
+    interactions_ = static_cast<std::uint64_t>(sums[1]);
+    minWallDistance_ = exchange_->minAll(minWallDistance_);
+}
+
 Scalar WcsphScheme::stableDeltaT(Scalar time) {
+    if (exchange_) {
+        const ScopedTimer timer(timers_.exchange);
+        exchange_->beginStep(ps_);
+    }
     sortByCell();
-    checkState(time);
+    collectively([&] { checkState(time); });
     imposeBoundaries();
-    const sph::ForceExtremes rates = computeForces(); // at t^n
+    sph::ForceExtremes rates = computeForces(); // at t^n
+    if (exchange_) {
+        // One step for all: the criteria from the extremes over every processor.
+        const ScopedTimer timer(timers_.exchange);
+        double m[3] = {rates.maxAcc, rates.maxVisc, rates.maxSpeed};
+        exchange_->maxAll(m, 3);
+        rates = {m[0], m[1], m[2]};
+    }
     const Scalar dt = criteria_.deltaT(rates, time, info_);
     evaluated_ = true;
     return dt;
@@ -46,6 +96,10 @@ void WcsphScheme::step(Scalar dt) {
     }
     evaluated_ = false;
     predictor(dt);       // fluid and buffers to t^{n+1/2}, with the rates at t^n
+    if (exchange_) {
+        const ScopedTimer timer(timers_.exchange);
+        exchange_->refreshHalo(ps_); // the halo copies at their owners' t^{n+1/2}
+    }
     imposeBoundaries();  // buffers and walls at t^{n+1/2}
     computeForces();     // rates at t^{n+1/2}
     corrector(dt);       // fluid and buffers from t^n to t^{n+1}
@@ -59,6 +113,19 @@ void WcsphScheme::step(Scalar dt) {
 /// counting sort is stable, and the next stableDeltaT sorts the same positions to the same
 /// order, so this changes no result.
 void WcsphScheme::checkWalls(Scalar time) {
+    if (exchange_) {
+        // The nearest wall particle of a fluid particle next to a slab's end may belong to
+        // the neighbour: check with the halo, as stableDeltaT's checks do.
+        {
+            const ScopedTimer timer(timers_.exchange);
+            exchange_->beginStep(ps_);
+        }
+        sortByCell();
+        collectively([&] { checkWallsNow(time); });
+        const ScopedTimer timer(timers_.exchange);
+        exchange_->dropHalo(ps_);
+        return;
+    }
     sortByCell();
     checkWallsNow(time);
 }
@@ -72,14 +139,33 @@ void WcsphScheme::sortByCell() {
     const ScopedTimer timer(timers_.neighbours);
     const std::size_t outside = cells_.build(ps_.position);
     (void)outside; // reported by checkState with the particle named
+    cells_.orderCellsBy(ps_.id);
     ps_.permute(cells_.order());
+    if (exchange_) {
+        exchange_->permuted(cells_.order());
+    }
+    const std::vector<std::uint8_t>* halo =
+        exchange_ && !exchange_->halo().empty() ? &exchange_->halo() : nullptr;
     wallIndex_.clear();
     nFluid_ = 0;
     for (std::size_t i = 0; i < ps_.size(); ++i) {
         if (ps_.kind[i] == ParticleKind::wall) {
             wallIndex_.push_back(static_cast<std::uint32_t>(i));
         }
-        nFluid_ += ps_.kind[i] == ParticleKind::fluid;
+        nFluid_ += ps_.kind[i] == ParticleKind::fluid && !(halo && (*halo)[i]);
+    }
+    // The force loop gives rates to fluid particles only: a halo copy is made a wall for
+    // it, so that it costs nothing and no extreme of the step comes from a copy whose
+    // neighbourhood this processor does not hold in full.
+    if (halo) {
+        forceKind_ = ps_.kind;
+        for (std::size_t i = 0; i < ps_.size(); ++i) {
+            if ((*halo)[i]) {
+                forceKind_[i] = ParticleKind::wall;
+            }
+        }
+    } else {
+        forceKind_.clear();
     }
     rates_.resize(ps_.size());
 }
@@ -116,7 +202,9 @@ void WcsphScheme::imposeBoundaries() {
 /// zero.
 sph::ForceExtremes WcsphScheme::computeForces() {
     const ScopedTimer timer(timers_.forces);
-    const ForceMax m = loops_->forces(pairs_, cells_, ps_.kind.data(), rates_);
+    const ForceMax m = loops_->forces(pairs_, cells_,
+                                      forceKind_.empty() ? ps_.kind.data() : forceKind_.data(),
+                                      rates_);
     // Buffer particles move at their imposed speed: they bound the step too.
     double maxU2 = m.u2;
     for (std::size_t i = 0; i < ps_.size(); ++i) {
@@ -153,6 +241,10 @@ void WcsphScheme::shiftParticles() {
     if (!params_.shifting.active) {
         return;
     }
+    if (exchange_) {
+        const ScopedTimer timer(timers_.exchange);
+        exchange_->refreshHalo(ps_); // the shifts read the neighbours at t^{n+1}
+    }
     const ScopedTimer timer(timers_.shifting);
     pairs_.pack(ps_);
     loops_->shifts(pairs_, cells_, ps_.kind.data(), info_.maxSpeed, shift_, shiftDivergence_);
@@ -185,6 +277,10 @@ void WcsphScheme::shiftParticles() {
 /// The transfers copy the imposed (stored) state of buffer particles; the fluid is stored
 /// at the field precision here, at the end of the step, as the writers see it.
 void WcsphScheme::transferBuffers() {
+    if (exchange_) {
+        const ScopedTimer timer(timers_.exchange);
+        exchange_->dropHalo(ps_); // the transfers act on this processor's own particles
+    }
     const ScopedTimer timer(timers_.integration);
     if (open_) {
         open_->transfer(ps_);

@@ -11,10 +11,13 @@
 /// Two force evaluations per step (Leimkuhler's two-stage symplectic scheme as in
 /// DualSPHysics, physics.md 4.1). Gather form: every particle sums over its own neighbours and
 /// writes only itself, so OpenMP threads never race and the result does not depend on the
-/// thread count.
+/// thread count. Within a cell the particles are ordered by id, so that every sum runs over
+/// the same neighbours in the same order whatever the history of the arrays: a run split over
+/// processors (DomainExchange.hpp) gives the serial run's result bit for bit.
 
 #include "boundaries/inletOutlet/OpenBoundaries.hpp"
 #include "core/Types.hpp"
+#include "solvers/wcsph/DomainExchange.hpp"
 #include "particles/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "solvers/wcsph/SchemeParams.hpp"
@@ -36,8 +39,10 @@ class PairLoops;
 
 class WcsphScheme {
 public:
+    /// exchange: the domain decomposition of a parallel run (null: serial). 'particles'
+    /// then holds this processor's own particles between steps.
     WcsphScheme(const SchemeParams& params, ParticleSet& particles,
-                boundaries::OpenBoundaries* open = nullptr);
+                boundaries::OpenBoundaries* open = nullptr, DomainExchange* exchange = nullptr);
     ~WcsphScheme();
     WcsphScheme(const WcsphScheme&) = delete;
     WcsphScheme& operator=(const WcsphScheme&) = delete;
@@ -66,6 +71,16 @@ public:
     std::uint64_t particleSteps() const { return particleSteps_; }
     /// Bytes of the scheme's own scratch arrays.
     std::size_t scratchBytes() const;
+    /// The width of the halo a decomposition must hold [m]: five cell sizes (a cell is the
+    /// support plus the skin). Owned particles read neighbours within about 1.25 cells;
+    /// the ghosts they read, their mirror nodes' neighbours within 1.25 more; shifting
+    /// chains three passes.
+    static Scalar haloWidth(const SchemeParams& params);
+    Scalar haloWidth() const;
+    /// Parallel runs: particle-steps, interactions and the closest wall distance summed or
+    /// reduced over all processors (collective; call it on every processor, once, before the
+    /// summary). Serial runs: nothing to do.
+    void reduceTotals();
 
 private:
     void sortByCell();
@@ -77,10 +92,15 @@ private:
     void shiftParticles();
     void checkWallsNow(Scalar time);
     void transferBuffers();
+    /// Run f on every processor; if it threw on any, throw on all (collective), so that no
+    /// processor waits for a message from one that stopped.
+    template <class F> void collectively(F&& f);
 
     SchemeParams params_;
     ParticleSet& ps_;
     boundaries::OpenBoundaries* open_; ///< null: no buffers
+    DomainExchange* exchange_;         ///< null: serial
+    std::vector<ParticleKind> forceKind_; ///< kinds with halo copies as walls (no rates)
     std::unique_ptr<PairLoops> loops_;
     CellList cells_;
     std::vector<std::uint32_t> wallIndex_; ///< the wall particles, in the sorted order

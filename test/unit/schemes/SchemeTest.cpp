@@ -583,8 +583,8 @@ TEST(WcsphScheme, FloatPairLoopsAgreeWithDouble) {
 }
 
 // The float force loop packs each particle's neighbours before the pair terms
-// (sph/neighbours/CompactedCandidates.hpp); WCSPH_FLOAT_LOOP=masked runs the one-pass masked
-// float loop instead. Both must find the same neighbours and give the same rates to float's
+// (sph/neighbours/CompactedCandidates.hpp) with WCSPH_FLOAT_LOOP=packed; the default is the
+// one-pass masked float loop. Both must find the same neighbours and give the same rates to float's
 // round-off (the lanes hold other neighbours, so the float sums round differently), and the
 // packed loop must give the same rates from one run to the next.
 TEST(WcsphScheme, PackedFloatForceLoopAgreesWithMasked) {
@@ -602,10 +602,11 @@ TEST(WcsphScheme, PackedFloatForceLoopAgreesWithMasked) {
     }
     solvers::SchemeParams pf = coarseTankParams(false);
     pf.singlePairs = true;
-    ::setenv("WCSPH_FLOAT_LOOP", "masked", 1);
-    const auto masked = solvers::makePairLoops(pf);
     ::unsetenv("WCSPH_FLOAT_LOOP");
+    const auto masked = solvers::makePairLoops(pf);
+    ::setenv("WCSPH_FLOAT_LOOP", "packed", 1);
     const auto packed = solvers::makePairLoops(pf);
+    ::unsetenv("WCSPH_FLOAT_LOOP");
     CellList cells(pf.lo, pf.hi, packed->support() + pf.skin * pf.h, 4);
     cells.build(ps.position);
     ps.permute(cells.order());

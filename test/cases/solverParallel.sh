@@ -1,0 +1,194 @@
+#!/usr/bin/env bash
+# Case test: wcsphFoam -parallel under mpirun against the serial run, through the real
+# decomposePar and reconstructPar (issue 10).
+#   solverParallel.sh JUMPGENERATE WCSPHFOAM DECOMPOSEPAR RECONSTRUCTPAR PROJECT_DIR
+# The full jump at dx = 4 mm (buffers create, convert and remove particles; the jet and
+# the jump cross the cuts), binary fields:
+#   - decomposePar then reconstructPar of time 0 gives time 0 back bitwise;
+#   - 2 and 3 processes (3 oversubscribed on 2 cores), cuts at equal counts, and 2 with a
+#     cut placed by hand right at the end of the inflow buffer's allowed zone: the
+#     reconstructed fields at T bitwise equal the serial run's (the sums run over the same
+#     neighbours in the same order: cells are ordered by particle id);
+#   - a parallel restart (T/2, then T) equal to the uninterrupted parallel run;
+#   - refusals: mpirun with the wrong process count, decomposePar over existing processor
+#     folders, reconstructPar with a folder missing or from another decomposition, a time
+#     incomplete on one processor.
+. "$(dirname "${BASH_SOURCE[0]}")/solverCommon.sh"
+jumpGenerate="${1:?jumpGenerate binary}"
+wcsphFoam="${2:?wcsphFoam binary}"
+decomposePar="${3:?decomposePar binary}"
+reconstructPar="${4:?reconstructPar binary}"
+project="${5:?project folder}"
+
+mpirun="$(command -v mpirun.openmpi || command -v mpirun || true)"
+[ -n "$mpirun" ] || fail "no mpirun"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+
+T=0.02
+half=0.01
+
+# base: the serial run to T, written at T/2 and T.
+base="$tmpDir/serial"
+makeCase "$project/tutorials/hydraulicJump/fullJump" "$base"
+setEntry "$base/system/jumpGenerateDict" dx 0.004
+setEntry "$base/system/controlDict" writeFormat binary
+setEntry "$base/system/controlDict" endTime "$T"
+setEntry "$base/system/controlDict" writeInterval "$half"
+setEntry "$base/system/controlDict" writeControl adjustableRunTime
+setEntry "$base/system/controlDict" startFrom latestTime
+setEntry "$base/system/controlDict" purgeWrite 0
+generate "$base"
+fresh="$tmpDir/fresh"
+cp -r "$base" "$fresh" # generated, not yet run
+solve "$base"
+
+# par NAME NP [CUTS]: a copy of the generated case run on NP processes.
+par() {
+    local name="$1" np="$2" cuts="${3:-}" c="$tmpDir/$1"
+    rm -rf "$c"
+    cp -r "$fresh" "$c"
+    setEntry "$c/system/decomposeParDict" numberOfSubdomains "$np"
+    [ -z "$cuts" ] || setEntry "$c/system/decomposeParDict" cuts "($cuts)"
+    "$decomposePar" -case "$c" > "$c/log.decomposePar" 2>&1 ||
+        { cat "$c/log.decomposePar"; fail "$name: decomposePar failed"; }
+    "$mpirun" -np "$np" --oversubscribe -x OMP_NUM_THREADS -x OMP_WAIT_POLICY \
+        "$wcsphFoam" -case "$c" -parallel > "$c/log.wcsphFoam" 2>&1 ||
+        { tail -30 "$c/log.wcsphFoam"; fail "$name: wcsphFoam -parallel failed"; }
+    grep -qx 'End' "$c/log.wcsphFoam" || fail "$name: no End in log.wcsphFoam"
+    [ "$(grep -c '^Time = ' "$c/log.wcsphFoam")" -gt 0 ] || fail "$name: no time in the log"
+    # The log is printed once (by processor 0).
+    [ "$(grep -c '^Starting time loop' "$c/log.wcsphFoam")" = 1 ] ||
+        fail "$name: the log is printed more than once"
+    grep -q '^Parallel$' "$c/log.wcsphFoam" || fail "$name: no parallel summary"
+}
+
+# buffersAgree A B TIME: the buffer counters equal, the masses to 1e-12 (summed per
+# processor, then over the processors: another order than the serial sum).
+buffersAgree() {
+    local k
+    for k in nextId entered created toOutlet removed backflow; do
+        [ "$(foamValue "$1/$3/uniform/buffers" "$k")" = "$(foamValue "$2/$3/uniform/buffers" "$k")" ] ||
+            { echo "uniform/buffers $k: $(foamValue "$1/$3/uniform/buffers" "$k") against $(foamValue "$2/$3/uniform/buffers" "$k")"; return 1; }
+    done
+    for k in massIn massOut; do
+        awk -v a="$(foamValue "$1/$3/uniform/buffers" "$k")" -v b="$(foamValue "$2/$3/uniform/buffers" "$k")" \
+            'BEGIN { d = a - b; if (d < 0) d = -d; m = a < 0 ? -a : a; exit !(d <= 1e-12 * (m + 1e-30)) }' ||
+            { echo "uniform/buffers $k differs beyond 1e-12"; return 1; }
+    done
+}
+foamValue() {
+    awk -v k="$2" '$1 == k { v = $2; sub(/;.*/, "", v); print v; exit }' "$1"
+}
+
+# sameParticles A B TIME: the particle fields bitwise, uniform/time's values.
+sameParticles() {
+    local f
+    for f in "$1/$3"/particles/*; do
+        cmp -s "$f" "$2/$3/particles/$(basename "$f")" ||
+            { echo "differs: $3/particles/$(basename "$f")"; return 1; }
+    done
+    for k in value index deltaT deltaT0; do
+        [ "$(grep -E "^$k[[:space:]]" "$1/$3/uniform/time")" = \
+          "$(grep -E "^$k[[:space:]]" "$2/$3/uniform/time")" ] ||
+            { echo "differs: $3/uniform/time $k"; return 1; }
+    done
+}
+
+# 1. decomposePar -> reconstructPar of time 0: time 0 back, bitwise.
+rt="$tmpDir/roundTrip"
+cp -r "$fresh" "$rt"
+"$decomposePar" -case "$rt" > "$rt/log.decomposePar" 2>&1 || { cat "$rt/log.decomposePar"; fail "decomposePar"; }
+[ -d "$rt/processor0/0/particles" ] && [ -d "$rt/processor1/0/particles" ] || fail "no processor folders"
+mv "$rt/0" "$rt/0.orig"
+"$reconstructPar" -case "$rt" > "$rt/log.reconstructPar" 2>&1 || { cat "$rt/log.reconstructPar"; fail "reconstructPar"; }
+for f in "$rt/0.orig"/particles/*; do
+    cmp -s "$f" "$rt/0/particles/$(basename "$f")" || fail "round trip: 0/particles/$(basename "$f") differs"
+done
+n0="$(fieldCount "$rt/0/particles/positions")"
+n1="$(fieldCount "$rt/processor0/0/particles/positions")"
+n2="$(fieldCount "$rt/processor1/0/particles/positions")"
+[ $((n1 + n2)) = "$n0" ] || fail "round trip: $n1 + $n2 particles for $n0"
+echo "ok: decomposePar + reconstructPar of time 0 bitwise ($n1 + $n2 = $n0 particles)"
+
+# 2. Parallel runs against the serial one.
+# The lowest cut decomposePar allows (the inflow buffer whole on processor 0), from its log.
+minCut="$(sed -n 's/.*cuts allowed from x = \([-0-9.e+]*\) m.*/\1/p' "$rt/log.decomposePar")"
+[ -n "$minCut" ] || fail "decomposePar does not print the allowed cut range"
+atInflow="$(awk -v c="$minCut" 'BEGIN { printf "%.10g", c + 1e-6 }')"
+jumpAt="$(awk '$1 == "jumpPosition" { v = $2; sub(/;.*/, "", v); print v; exit }' "$fresh/system/jumpGenerateDict")"
+[ -n "$jumpAt" ] || jumpAt=0.7
+for run in "np2 2" "np3 3" "cutAtInflow 2 $atInflow" "cutInJump 2 $jumpAt"; do
+    set -- $run
+    par "$1" "$2" "${3:-}"
+    c="$tmpDir/$1"
+    "$reconstructPar" -case "$c" > "$c/log.reconstructPar" 2>&1 ||
+        { cat "$c/log.reconstructPar"; fail "$1: reconstructPar failed"; }
+    for t in "$half" "$T"; do
+        sameParticles "$base" "$c" "$t" || fail "$1: time $t differs from the serial run"
+        buffersAgree "$base" "$c" "$t" || fail "$1: time $t buffers differ"
+    done
+    echo "ok: $1: $2 processes${3:+, cut at x = $3 m}: reconstructed $half and $T bitwise" \
+         "equal to the serial run ($(fieldCount "$base/$T/particles/positions") particles)"
+done
+
+# 3. A parallel restart: 0 -> T/2, then T/2 -> T, equal to the uninterrupted run.
+rs="$tmpDir/restart"
+cp -r "$fresh" "$rs"
+setEntry "$rs/system/controlDict" endTime "$half"
+"$decomposePar" -case "$rs" > "$rs/log.decomposePar" 2>&1 || fail "restart: decomposePar"
+"$mpirun" -np 2 --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$rs" -parallel \
+    > "$rs/log.wcsphFoam.1" 2>&1 || { tail -20 "$rs/log.wcsphFoam.1"; fail "restart: first leg"; }
+setEntry "$rs/system/controlDict" endTime "$T"
+"$mpirun" -np 2 --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$rs" -parallel \
+    > "$rs/log.wcsphFoam.2" 2>&1 || { tail -20 "$rs/log.wcsphFoam.2"; fail "restart: second leg"; }
+grep -q "Reading particles from $half/particles" "$rs/log.wcsphFoam.2" ||
+    fail "restart: the second leg did not start from $half"
+"$reconstructPar" -case "$rs" -latestTime > "$rs/log.reconstructPar" 2>&1 ||
+    { cat "$rs/log.reconstructPar"; fail "restart: reconstructPar"; }
+sameParticles "$base" "$rs" "$T" || fail "restart: time $T differs from the uninterrupted run"
+echo "ok: parallel restart at $half equals the uninterrupted run at $T bitwise"
+
+# 4. Refusals, each with its message and a non-zero status.
+# expectFail NAME PATTERN COMMAND...: must fail and print PATTERN.
+expectFail() {
+    local name="$1" pattern="$2" out status
+    shift 2
+    set +e
+    out="$("$@" 2>&1)"
+    status=$?
+    set -e
+    [ "$status" -ne 0 ] || fail "$name: status 0"
+    echo "$out" | grep -q -- "$pattern" || { echo "$out" | tail -8; fail "$name: no '$pattern'"; }
+    echo "ok: $name refused: $(echo "$out" | grep -m1 -- "$pattern" | sed 's/^ *//')"
+}
+c="$tmpDir/np2"
+expectFail "decomposePar over processor folders" "already decomposed" \
+    "$decomposePar" -case "$c"
+expectFail "mpirun -np 3 on 2 subdomains" "subdomains" \
+    "$mpirun" -np 3 --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$c" -parallel
+bad="$tmpDir/badCuts"
+cp -r "$fresh" "$bad"
+setEntry "$bad/system/decomposeParDict" cuts "(-0.01)"
+expectFail "a cut inside the inflow buffer" "decomposeParDict.*cuts.*inflow buffer" \
+    "$decomposePar" -case "$bad"
+setEntry "$bad/system/decomposeParDict" numberOfSubdomains 3
+setEntry "$bad/system/decomposeParDict" cuts "(0.6 0.61)"
+expectFail "a slab narrower than the halo" "less than the halo width" \
+    "$decomposePar" -case "$bad"
+mv "$c/processor1" "$c/p1.away"
+expectFail "reconstructPar with processor1 missing" "processor folders" \
+    "$reconstructPar" -case "$c"
+mv "$c/p1.away" "$c/processor1"
+cp "$c/processor1/decomposition" "$c/p1.decomposition"
+sed -i -E 's/^(cuts[[:space:]]+\()([0-9.e+-]+)/\10.5/' "$c/processor1/decomposition"
+expectFail "reconstructPar with a folder of another decomposition" "another decomposition" \
+    "$reconstructPar" -case "$c"
+mv "$c/p1.decomposition" "$c/processor1/decomposition"
+rm -rf "$c/$T" "$c/processor1/$T/uniform/time"
+"$reconstructPar" -case "$c" -latestTime > "$c/log.reconstructPar.2" 2>&1 ||
+    { cat "$c/log.reconstructPar.2"; fail "reconstructPar -latestTime with an incomplete time"; }
+grep -q "Time $T: not complete on processor1" "$c/log.reconstructPar.2" ||
+    fail "the incomplete time $T is not named"
+[ ! -d "$c/$T" ] || fail "an incomplete time was reconstructed"
+echo "ok: a time incomplete on one processor is named and not reconstructed"
+echo "PASS: parallel runs"
