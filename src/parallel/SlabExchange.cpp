@@ -217,6 +217,8 @@ void SlabExchange::beginStep(ParticleSet& ps) {
     for (std::size_t k = 0; k < nr; ++k) {
         fromRight_[k] = static_cast<std::uint32_t>(owned + nl + k);
     }
+    lastHalo_ = nl + nr;
+    ++steps_;
     halo_.assign(ps.size(), 0);
     std::fill(halo_.begin() + static_cast<std::ptrdiff_t>(owned), halo_.end(), 1);
 }

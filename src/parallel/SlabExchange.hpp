@@ -37,7 +37,10 @@ public:
     using solvers::DomainExchange::maxAll;
     using solvers::DomainExchange::minAll;
 
-    std::size_t haloSize() const override { return fromLeft_.size() + fromRight_.size(); }
+    /// Halo copies received at the last beginStep (the halo itself is dropped each step).
+    std::size_t haloSize() const override { return lastHalo_; }
+    /// beginStep calls (steps, plus the wall checks before writes).
+    std::uint64_t steps() const { return steps_; }
     double bytesSent() const override { return bytes_; }
     double seconds() const override { return seconds_; }
     int processors() const override { return d_.processors; }
@@ -66,6 +69,8 @@ private:
     double bytes_ = 0;
     double seconds_ = 0;
     std::uint64_t migratedIn_ = 0, migratedOut_ = 0;
+    std::size_t lastHalo_ = 0;
+    std::uint64_t steps_ = 0;
 };
 
 } // namespace wcsph::parallel

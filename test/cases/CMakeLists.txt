@@ -105,8 +105,10 @@ if(TARGET jumpGenerate AND TARGET wcsphFoam AND TARGET jumpSample AND TARGET par
                  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solverParallel.sh ${solverArgs}
                          $<TARGET_FILE:decomposePar> $<TARGET_FILE:reconstructPar>
                          ${PROJECT_SOURCE_DIR})
+        # OpenMPI keeps allocations from MPI_Init to exit: LeakSanitizer would report them
+        # in the sanitizer build (the other checks of ASan and UBSan stay on).
         set_tests_properties(solver.parallel PROPERTIES LABELS "case;solver;parallel"
-                             TIMEOUT 600)
+                             TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     endif()
 endif()
 

@@ -208,8 +208,9 @@ DivergenceError SolverOutput::diverged(const DivergenceError& e) const {
 void SolverOutput::printSummary(const solvers::WcsphScheme& scheme) const {
     const double wall = wallSeconds();
     const auto& tm = scheme.timers();
-    const double other = std::max(0.0, wall - tm.neighbours - tm.forces - tm.boundaries -
-                                           tm.integration - tm.shifting - ioSeconds_);
+    const double other =
+        std::max(0.0, wall - tm.neighbours - tm.forces - tm.boundaries - tm.integration -
+                          tm.shifting - tm.exchange - ioSeconds_);
     auto share = [&](double t) {
         std::ostringstream o;
         o << std::fixed << std::setprecision(1) << (wall > 0 ? 100 * t / wall : 0) << " %";
@@ -220,12 +221,15 @@ void SolverOutput::printSummary(const solvers::WcsphScheme& scheme) const {
               << "    wall time " << std::setprecision(4) << wall << " s, "
               << std::setprecision(3) << scheme.particleSteps() / std::max(wall, 1e-9)
               << " particle-steps/s, " << scheme.interactions() / std::max(wall, 1e-9)
-              << " neighbour interactions/s (" << omp_get_max_threads() << " threads)\n"
+              << " neighbour interactions/s ("
+              << (processes_ > 1 ? std::to_string(processes_) + " processes x " : std::string())
+              << omp_get_max_threads() << " threads)\n"
               << "    time shares: neighbour search " << share(tm.neighbours) << ", forces "
               << share(tm.forces) << ", boundaries " << share(tm.boundaries) << " (walls "
               << share(tm.walls) << ")"
               << ", integration " << share(tm.integration)
               << (settings_.scheme.shifting.active ? ", shifting " + share(tm.shifting) : "")
+              << (processes_ > 1 ? ", exchange " + share(tm.exchange) : "")
               << ", I/O " << share(ioSeconds_)
               << ", other " << share(other) << "\n"
               << "    peak memory " << std::setprecision(4) << peakMemoryMiB() << " MiB ("

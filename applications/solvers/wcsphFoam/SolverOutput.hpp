@@ -31,6 +31,8 @@ public:
     void stepDone(Scalar dt, const solvers::WcsphScheme& scheme);
     /// Write the current time folder (and VTK), purge old ones and print the time block.
     void writeTime(Scalar dt);
+    /// A parallel run: the summary counts processes x threads, with an exchange share.
+    void setProcesses(int n) { processes_ = n; }
     /// Steps, deltaT range, speed, time shares, memory, buffer counters, "End".
     void printSummary(const solvers::WcsphScheme& scheme) const;
 
@@ -58,6 +60,7 @@ private:
     double lastProgress_ = 0;
     double ioSeconds_ = 0;
     Label steps_ = 0;
+    int processes_ = 1;
     Scalar dtMin_ = 1e300;
     Scalar dtMax_ = 0;
 };

@@ -123,6 +123,7 @@ int solve(const Args& args, const Parallel* par) {
     solver::SolverOutput output(runTime, ps, open, settings);
     output.printSetup();
     if (exchange) {
+        output.setProcesses(par->size);
         const auto& d = exchange->decomposition();
         double total = static_cast<double>(ps.size());
         par->comm.sumAll(&total, 1);
@@ -186,14 +187,16 @@ int solve(const Args& args, const Parallel* par) {
         c.backflow = static_cast<Label>(v[4]);
         c.massIn = v[5];
         c.massOut = v[6];
-        double s[3] = {static_cast<double>(exchange->haloSize()), exchange->bytesSent(),
-                       exchange->seconds()};
-        par->comm.sumAll(s, 3);
-        const double steps = std::max<double>(1.0, static_cast<double>(runTime.timeIndex()));
-        std::cout << "\nParallel\n    " << par->size << " processors, halo " << std::setprecision(4)
-                  << s[0] / par->size << " particles per processor (last step), "
-                  << s[1] / steps / 1024.0 << " KiB sent per step in all, exchanges and "
-                  << "reductions " << s[2] / par->size << " s per processor\n";
+        double s[4] = {static_cast<double>(exchange->haloSize()), exchange->bytesSent(),
+                       exchange->seconds(), static_cast<double>(exchange->migratedIn())};
+        par->comm.sumAll(s, 4);
+        const double steps = std::max<double>(1.0, static_cast<double>(exchange->steps()));
+        std::cout << "\nParallel\n    " << par->size << " processes, halo " << std::setprecision(4)
+                  << s[0] / par->size << " particles per process (last step), "
+                  << s[1] / steps / 1024.0 << " KiB sent per step by all, "
+                  << s[3] / steps << " particles migrating per step\n    exchanges and "
+                  << "reductions " << s[2] / par->size
+                  << " s per process (waiting for the slower process included)\n";
     }
     output.printSummary(scheme);
     return exitSuccess;

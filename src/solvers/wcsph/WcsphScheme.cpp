@@ -48,7 +48,7 @@ template <class F> void WcsphScheme::collectively(F&& f) {
         std::rethrow_exception(failure);
     }
     if (any) {
-        throw DivergenceError("the run stopped on another processor (its message says why)");
+        throw DivergenceError("with another processor (see the message that names the particle)");
     }
 }
 
