@@ -4,7 +4,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <sstream>
 
@@ -145,52 +147,12 @@ void SlabExchange::beginStep(ParticleSet& ps) {
     if (!halo_.empty()) {
         throw Error("SlabExchange::beginStep: the halo of the last step is still there");
     }
-    // Migration: every particle outside the slab goes to the neighbour on its side. A step
-    // moves a particle by less than the cell skin, so a neighbour is always where it goes;
-    // one farther away (a diverging run) is kept and named by the state checks.
-    std::vector<std::uint32_t> left, right;
-    std::vector<std::uint8_t> gone(ps.size(), 0);
-    bool farAway = false;
-    Label farId = 0;
-    Scalar farX = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        const Scalar x = ps.position[i].x();
-        if (!std::isfinite(x) || (x >= lo_ && x < hi_)) {
-            continue;
-        }
-        const int o = d_.owner(x);
-        if (o == rank_ - 1) {
-            left.push_back(static_cast<std::uint32_t>(i));
-        } else if (o == rank_ + 1) {
-            right.push_back(static_cast<std::uint32_t>(i));
-        } else {
-            farAway = true;
-            farId = ps.id[i];
-            farX = x;
-            continue;
-        }
-        gone[i] = 1;
+    if (rebalanceInterval_ > 0 && beginCalls_ % static_cast<std::uint64_t>(rebalanceInterval_) == 0 &&
+        beginCalls_ > 0) {
+        rebalance(ps);
     }
-    packWhole(ps, left, outL_);
-    packWhole(ps, right, outR_);
-    exchange(outL_, outR_, inL_, inR_);
-    if (!left.empty() || !right.empty()) {
-        ps.removeIf(gone);
-    }
-    migratedOut_ += left.size() + right.size();
-    migratedIn_ += unpackWhole(inL_, ps) + unpackWhole(inR_, ps);
-    double far = farAway ? 1.0 : 0.0;
-    comm_.maxAll(&far, 1);
-    if (far > 0.5) {
-        std::ostringstream m;
-        if (farAway) {
-            m << "particle " << farId << " of processor" << rank_ << " is at x = " << farX
-              << " m, past the neighbouring slab: it moved farther than a slab in one step";
-        } else {
-            m << "a particle on another processor moved farther than a slab in one step";
-        }
-        throw DivergenceError(m.str());
-    }
+    ++beginCalls_;
+    migrate(ps);
     // The halo: copies of the owned particles within the halo width of each cut.
     sendLeft_.clear();
     sendRight_.clear();
@@ -221,6 +183,145 @@ void SlabExchange::beginStep(ParticleSet& ps) {
     ++steps_;
     halo_.assign(ps.size(), 0);
     std::fill(halo_.begin() + static_cast<std::ptrdiff_t>(owned), halo_.end(), 1);
+}
+
+void SlabExchange::migrate(ParticleSet& ps) {
+    // Every particle outside the slab goes to the neighbour on its side; one that lands
+    // outside that neighbour's slab too (after a re-balancing, or a restart from other
+    // cuts) is passed on in the next round, until no processor holds a foreign particle.
+    // A step moves a particle less than the cell skin, so one round is the rule. NaN
+    // positions stay where they are, for the state checks to name them.
+    std::vector<std::uint32_t> left, right;
+    std::vector<std::uint8_t> gone;
+    for (int round = 0;; ++round) {
+        left.clear();
+        right.clear();
+        gone.assign(ps.size(), 0);
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            const Scalar x = ps.position[i].x();
+            if (!std::isfinite(x) || (x >= lo_ && x < hi_)) {
+                continue;
+            }
+            (x < lo_ ? left : right).push_back(static_cast<std::uint32_t>(i));
+            gone[i] = 1;
+        }
+        double foreign = static_cast<double>(left.size() + right.size());
+        if (round > 0) {
+            comm_.maxAll(&foreign, 1);
+            if (foreign == 0) {
+                return;
+            }
+        }
+        packWhole(ps, left, outL_);
+        packWhole(ps, right, outR_);
+        exchange(outL_, outR_, inL_, inR_);
+        if (!left.empty() || !right.empty()) {
+            ps.removeIf(gone);
+        }
+        migratedOut_ += left.size() + right.size();
+        migratedIn_ += unpackWhole(inL_, ps) + unpackWhole(inR_, ps);
+        if (round == 0) {
+            // The common case ends here: nothing received lies outside this slab anywhere.
+            double stray = 0;
+            for (std::size_t i = ps.size() - (inL_.size() + inR_.size()) / 10 / sizeof(double);
+                 i < ps.size(); ++i) {
+                const Scalar x = ps.position[i].x();
+                stray += std::isfinite(x) && !(x >= lo_ && x < hi_);
+            }
+            comm_.maxAll(&stray, 1);
+            if (stray == 0) {
+                return;
+            }
+        }
+        if (round > d_.processors) {
+            throw Error("parallel exchange: particles still migrating after " +
+                        std::to_string(round) + " rounds");
+        }
+    }
+}
+
+void SlabExchange::setRebalancing(int interval, Scalar imbalance, Scalar minCut,
+                                  Scalar maxCut) {
+    rebalanceInterval_ = interval;
+    imbalance_ = imbalance;
+    minCut_ = minCut;
+    maxCut_ = maxCut;
+}
+
+void SlabExchange::rebalance(const ParticleSet& ps) {
+    // The counts per processor: re-cut only when the largest exceeds the mean by more than
+    // the allowed imbalance.
+    std::vector<double> counts(static_cast<std::size_t>(d_.processors), 0.0);
+    counts[static_cast<std::size_t>(rank_)] = static_cast<double>(ps.size());
+    comm_.sumAll(counts.data(), d_.processors);
+    double total = 0, largest = 0;
+    for (const double c : counts) {
+        total += c;
+        largest = std::max(largest, c);
+    }
+    lastImbalance_ = total > 0 ? largest / (total / d_.processors) - 1 : 0;
+    if (!(lastImbalance_ > imbalance_)) {
+        return;
+    }
+    // Equal counts from a histogram of x over all processors (bins of 1/64 of the mean
+    // slab): the cuts move to bin edges, close enough for the balance.
+    double range[2] = {std::numeric_limits<double>::infinity(),
+                       std::numeric_limits<double>::infinity()};
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const Scalar x = ps.position[i].x();
+        if (std::isfinite(x)) {
+            range[0] = std::min(range[0], x);
+            range[1] = std::min(range[1], -x);
+        }
+    }
+    comm_.minAll(range, 2);
+    const double x0 = range[0], x1 = -range[1];
+    if (!(x1 > x0)) {
+        return;
+    }
+    const int bins = 64 * d_.processors;
+    std::vector<double> hist(static_cast<std::size_t>(bins), 0.0);
+    const double w = (x1 - x0) / bins;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const Scalar x = ps.position[i].x();
+        if (std::isfinite(x)) {
+            const int b = std::clamp(static_cast<int>((x - x0) / w), 0, bins - 1);
+            hist[static_cast<std::size_t>(b)] += 1;
+        }
+    }
+    comm_.sumAll(hist.data(), bins);
+    Decomposition next = d_;
+    double cum = 0;
+    int k = 1;
+    for (int b = 0; b < bins && k < d_.processors; ++b) {
+        cum += hist[static_cast<std::size_t>(b)];
+        while (k < d_.processors && cum >= total * k / d_.processors) {
+            next.cuts[static_cast<std::size_t>(k - 1)] = x0 + (b + 1) * w;
+            ++k;
+        }
+    }
+    // The constraints of decomposePar: buffers whole at the ends, slabs a halo wide.
+    for (auto& c : next.cuts) {
+        c = std::clamp(c, minCut_, maxCut_);
+    }
+    for (std::size_t c = 1; c < next.cuts.size(); ++c) {
+        next.cuts[c] = std::max(next.cuts[c], next.cuts[c - 1] + width_);
+    }
+    if (!next.cuts.empty() && next.cuts.back() > maxCut_) {
+        next.cuts.back() = maxCut_;
+        for (std::size_t c = next.cuts.size() - 1; c-- > 0;) {
+            next.cuts[c] = std::min(next.cuts[c], next.cuts[c + 1] - width_);
+        }
+    }
+    try {
+        checkCuts(next, minCut_, maxCut_, width_);
+    } catch (const Error&) {
+        return; // no legal re-cut: keep the slabs
+    }
+    d_.cuts = next.cuts;
+    lo_ = d_.lo(rank_);
+    hi_ = d_.hi(rank_);
+    ++rebalances_;
 }
 
 void SlabExchange::permuted(const std::vector<std::uint32_t>& order) {

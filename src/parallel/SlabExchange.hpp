@@ -47,11 +47,21 @@ public:
     int processor() const override { return rank_; }
 
     const Decomposition& decomposition() const { return d_; }
+    /// Re-balancing: every 'interval' steps (0: never) the particle counts of the processors
+    /// are compared; when the largest exceeds the mean by more than 'imbalance' (a fraction),
+    /// the cuts move to equal counts again, within [minCut, maxCut] and a halo apart (the
+    /// constraints of decomposePar), and the particles migrate to their new owners.
+    void setRebalancing(int interval, Scalar imbalance, Scalar minCut, Scalar maxCut);
+    /// Times the cuts were moved; the last imbalance measured (largest / mean - 1).
+    int rebalances() const { return rebalances_; }
+    Scalar lastImbalance() const { return lastImbalance_; }
     /// Particles that came in and went out by migration since the start.
     std::uint64_t migratedIn() const { return migratedIn_; }
     std::uint64_t migratedOut() const { return migratedOut_; }
 
 private:
+    void migrate(ParticleSet& ps);
+    void rebalance(const ParticleSet& ps);
     void exchange(const std::vector<char>& toLeft, const std::vector<char>& toRight,
                   std::vector<char>& fromLeft, std::vector<char>& fromRight);
 
@@ -70,6 +80,12 @@ private:
     double seconds_ = 0;
     std::uint64_t migratedIn_ = 0, migratedOut_ = 0;
     std::size_t lastHalo_ = 0;
+    int rebalanceInterval_ = 0;
+    Scalar imbalance_ = 0.05;
+    Scalar minCut_ = -1e300, maxCut_ = 1e300;
+    std::uint64_t beginCalls_ = 0;
+    int rebalances_ = 0;
+    Scalar lastImbalance_ = 0;
     std::uint64_t steps_ = 0;
 };
 

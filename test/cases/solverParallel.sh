@@ -131,6 +131,33 @@ for run in "np2 2" "np3 3" "cutAtInflow 2 $atInflow" "cutInJump 2 $jumpAt"; do
          "equal to the serial run ($(fieldCount "$base/$T/particles/positions") particles)"
 done
 
+# Re-balancing: a cut placed far from equal counts (processor 0 holds the inflow reach
+# only), checked every 5 steps: the cuts move (hundreds of particles migrate at once, some
+# across more than one slab on 3 processes) and the result is still the serial one.
+for run in "rebalance2 2 0.2" "rebalance3 3 0.2 0.5"; do
+    set -- $run
+    name="$1" np="$2"
+    shift 2
+    c="$tmpDir/$name"
+    rm -rf "$c"
+    cp -r "$fresh" "$c"
+    setEntry "$c/system/decomposeParDict" numberOfSubdomains "$np"
+    setEntry "$c/system/decomposeParDict" cuts "($*)"
+    setEntry "$c/system/decomposeParDict" rebalanceInterval 5
+    setEntry "$c/system/decomposeParDict" maxImbalance 0.05
+    "$decomposePar" -case "$c" > "$c/log.decomposePar" 2>&1 || { cat "$c/log.decomposePar"; fail "$name: decomposePar"; }
+    "$mpirun" -np "$np" --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$c" -parallel \
+        > "$c/log.wcsphFoam" 2>&1 || { tail -20 "$c/log.wcsphFoam"; fail "$name: wcsphFoam"; }
+    moved="$(sed -n 's/^ *\([0-9]*\) re-balancings.*/\1/p' "$c/log.wcsphFoam")"
+    [ -n "$moved" ] && [ "$moved" -ge 1 ] || { grep -A4 '^Parallel' "$c/log.wcsphFoam"; fail "$name: no re-balancing"; }
+    "$reconstructPar" -case "$c" > "$c/log.reconstructPar" 2>&1 || { cat "$c/log.reconstructPar"; fail "$name: reconstructPar"; }
+    for t in "$half" "$T"; do
+        sameParticles "$base" "$c" "$t" || fail "$name: time $t differs from the serial run"
+    done
+    echo "ok: $name: cuts ($*) re-balanced $moved times ($(grep -o 'cuts now at x = .*' "$c/log.wcsphFoam")):" \
+         "still bitwise the serial run"
+done
+
 # 3. A parallel restart: 0 -> T/2, then T/2 -> T, equal to the uninterrupted run.
 rs="$tmpDir/restart"
 cp -r "$fresh" "$rs"
@@ -191,4 +218,39 @@ grep -q "Time $T: not complete on processor1" "$c/log.reconstructPar.2" ||
     fail "the incomplete time $T is not named"
 [ ! -d "$c/$T" ] || fail "an incomplete time was reconstructed"
 echo "ok: a time incomplete on one processor is named and not reconstructed"
+# 5. A process killed (SIGKILL) in the middle of a run that writes often: mpirun ends the
+# others; no time folder is left that reconstructPar takes for complete but is not, and
+# every time it merges is whole.
+k="$tmpDir/kill"
+cp -r "$fresh" "$k"
+setEntry "$k/system/controlDict" endTime 1
+setEntry "$k/system/controlDict" writeInterval 0.002
+"$decomposePar" -case "$k" > "$k/log.decomposePar" 2>&1 || fail "kill: decomposePar"
+"$mpirun" -np 2 --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$k" -parallel \
+    > "$k/log.wcsphFoam" 2>&1 &
+mpiPid=$!
+for _ in $(seq 1 100); do
+    [ "$(timeFolders "$k/processor1" | wc -l)" -ge 4 ] && break
+    sleep 0.1
+done
+victim="$(pgrep -f -- "wcsphFoam -case $k -parallel" | tail -1 || true)"
+[ -n "$victim" ] || fail "kill: no wcsphFoam process to kill"
+kill -KILL "$victim"
+set +e
+wait "$mpiPid"
+status=$?
+set -e
+[ "$status" -ne 0 ] || fail "kill: mpirun exited 0 after a process was killed"
+"$reconstructPar" -case "$k" -noZero > "$k/log.reconstructPar" 2>&1 ||
+    { cat "$k/log.reconstructPar"; fail "kill: reconstructPar"; }
+merged=0
+for t in $(timeFolders "$k"); do
+    [ "$t" = 0 ] && continue
+    checkTimeFolder "$k" "$t"
+    merged=$((merged + 1))
+done
+[ "$merged" -ge 1 ] || fail "kill: no time reconstructed"
+echo "ok: a process killed at $(timeFolders "$k/processor0" | tail -1) s: $merged whole times reconstructed," \
+     "$(grep -c 'not complete' "$k/log.reconstructPar" || true) incomplete ones named and skipped"
+
 echo "PASS: parallel runs"

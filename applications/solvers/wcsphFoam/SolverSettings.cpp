@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <cmath>
+#include <limits>
 
 namespace wcsph::solver {
 
@@ -368,6 +369,15 @@ void checkRunLength(const io::Time& runTime, const Settings& settings, const Par
                   << showValue(particleStepsPerThread) << " particle-steps/s per thread\n"
                   << std::endl;
     }
+}
+
+CutLimits cutLimits(const Settings& settings) {
+    const solvers::SchemeParams& sp = settings.scheme;
+    const Scalar halo = solvers::WcsphScheme::haloWidth(sp);
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    return {settings.open.inflow.active ? settings.open.inflow.xEnd + sp.dx : -inf,
+            settings.open.outflow.active ? settings.open.outflow.xStart - halo - sp.dx : inf,
+            halo};
 }
 
 } // namespace wcsph::solver

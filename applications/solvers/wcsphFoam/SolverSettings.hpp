@@ -25,6 +25,15 @@ struct Settings {
 /// double and refused (file, keyword) before the scheme builds it.
 Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary& controlDict);
 
+/// Where a parallel run may cut the flume (decomposePar, and the solver's re-balancing):
+/// above the inflow buffer's end plus dx (the buffer whole on the first processor) and
+/// below the outflow buffer's start minus the halo and dx (the outflow buffer and the halo
+/// in front of it on the last). +-infinity without buffers.
+struct CutLimits {
+    Scalar minCut, maxCut, halo;
+};
+CutLimits cutLimits(const Settings& settings);
+
 /// The nominal throughput of the wall-time estimate (doc/performance.md: 1.3e6 measured on
 /// one core of the development machine).
 inline constexpr double particleStepsPerThread = 1e6;

@@ -96,6 +96,25 @@ int solve(const Args& args, const Parallel* par) {
         exchange = std::make_unique<parallel::SlabExchange>(
             par->comm, d,
             solvers::WcsphScheme::haloWidth(settings.scheme));
+        // Re-balancing (system/decomposeParDict): every rebalanceInterval steps, when the
+        // largest slab holds more than (1 + maxImbalance) times the mean.
+        int interval = 100;
+        double imbalance = 0.05;
+        if (fs::exists(casePath / "system" / "decomposeParDict")) {
+            const auto dd =
+                io::Dictionary::read(caseFile(casePath, "system/decomposeParDict"));
+            interval = dd.getOrDefault<int>("rebalanceInterval", interval);
+            if (interval < 0) {
+                throw dd.error("rebalanceInterval", "must be 0 (never) or a number of steps");
+            }
+            imbalance = dd.getOrDefault<double>("maxImbalance", imbalance);
+            if (!(imbalance >= 0 && imbalance < 10)) {
+                throw dd.error("maxImbalance", "expected a fraction in [0, 10), found " +
+                                                   std::to_string(imbalance));
+            }
+        }
+        const solver::CutLimits limits = solver::cutLimits(settings);
+        exchange->setRebalancing(interval, imbalance, limits.minCut, limits.maxCut);
         double t[2] = {runTime.value(), -runTime.value()};
         par->comm.minAll(t, 2);
         if (t[0] != -t[1]) {
@@ -196,7 +215,13 @@ int solve(const Args& args, const Parallel* par) {
                   << s[1] / steps / 1024.0 << " KiB sent per step by all, "
                   << s[3] / steps << " particles migrating per step\n    exchanges and "
                   << "reductions " << s[2] / par->size
-                  << " s per process (waiting for the slower process included)\n";
+                  << " s per process (waiting for the slower process included)\n    "
+                  << exchange->rebalances() << " re-balancings, imbalance "
+                  << 100 * exchange->lastImbalance() << " % at the last check, cuts now at x =";
+        for (const Scalar c : exchange->decomposition().cuts) {
+            std::cout << ' ' << c;
+        }
+        std::cout << " m\n";
     }
     output.printSummary(scheme);
     return exitSuccess;

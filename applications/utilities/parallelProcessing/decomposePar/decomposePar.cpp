@@ -63,7 +63,8 @@ struct DecomposeDict {
 
 DecomposeDict readDecomposeDict(const fs::path& caseDir) {
     const auto d = io::Dictionary::read(caseFile(caseDir, "system/decomposeParDict"));
-    d.checkKeys({"numberOfSubdomains", "method", "simpleCoeffs", "coeffs", "cuts"});
+    d.checkKeys({"numberOfSubdomains", "method", "simpleCoeffs", "coeffs", "cuts",
+                 "rebalanceInterval", "maxImbalance"});
     DecomposeDict out;
     out.processors = d.get<int>("numberOfSubdomains");
     if (out.processors < 1 || out.processors > 4096) {
@@ -181,12 +182,8 @@ int decompose(const Args& args) {
         }
     }
 
-    const solvers::SchemeParams& sp = settings.scheme;
-    const Scalar halo = solvers::WcsphScheme::haloWidth(sp);
-    const Scalar inf = std::numeric_limits<Scalar>::infinity();
-    const Scalar minCut = settings.open.inflow.active ? settings.open.inflow.xEnd + sp.dx : -inf;
-    const Scalar maxCut =
-        settings.open.outflow.active ? settings.open.outflow.xStart - halo - sp.dx : inf;
+    const solver::CutLimits limits = solver::cutLimits(settings);
+    const Scalar halo = limits.halo, minCut = limits.minCut, maxCut = limits.maxCut;
     std::vector<Scalar> x(ps.size());
     for (std::size_t i = 0; i < ps.size(); ++i) {
         x[i] = ps.position[i].x();
