@@ -117,7 +117,7 @@ minCut="$(sed -n 's/.*cuts allowed from x = \([-0-9.e+]*\) m.*/\1/p' "$rt/log.de
 atInflow="$(awk -v c="$minCut" 'BEGIN { printf "%.10g", c + 1e-6 }')"
 jumpAt="$(awk '$1 == "jumpPosition" { v = $2; sub(/;.*/, "", v); print v; exit }' "$fresh/system/jumpGenerateDict")"
 [ -n "$jumpAt" ] || jumpAt=0.7
-for run in "np2 2" "np3 3" "cutAtInflow 2 $atInflow" "cutInJump 2 $jumpAt"; do
+for run in "np1 1" "np2 2" "np3 3" "cutAtInflow 2 $atInflow" "cutInJump 2 $jumpAt"; do
     set -- $run
     par "$1" "$2" "${3:-}"
     c="$tmpDir/$1"
@@ -130,6 +130,25 @@ for run in "np2 2" "np3 3" "cutAtInflow 2 $atInflow" "cutInJump 2 $jumpAt"; do
     echo "ok: $1: $2 processes${3:+, cut at x = $3 m}: reconstructed $half and $T bitwise" \
          "equal to the serial run ($(fieldCount "$base/$T/particles/positions") particles)"
 done
+
+# Another geometry: test/broken/base's short channel (0.2 m, a jet through both buffers).
+ch="$tmpDir/channelSerial"
+makeCase channel "$ch"
+setEntry "$ch/system/controlDict" writeFormat binary
+setEntry "$ch/system/controlDict" endTime 0.02
+setEntry "$ch/system/controlDict" writeInterval 0.02
+setEntry "$ch/system/controlDict" purgeWrite 0
+cp "$fresh/system/decomposeParDict" "$ch/system/"
+generate "$ch"
+chp="$tmpDir/channelParallel"
+cp -r "$ch" "$chp"
+solve "$ch"
+"$decomposePar" -case "$chp" > "$chp/log.decomposePar" 2>&1 || { cat "$chp/log.decomposePar"; fail "channel: decomposePar"; }
+"$mpirun" -np 2 --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$chp" -parallel \
+    > "$chp/log.wcsphFoam" 2>&1 || { tail -20 "$chp/log.wcsphFoam"; fail "channel: wcsphFoam"; }
+"$reconstructPar" -case "$chp" > "$chp/log.reconstructPar" 2>&1 || { cat "$chp/log.reconstructPar"; fail "channel: reconstructPar"; }
+sameParticles "$ch" "$chp" 0.02 || fail "channel: 2 processes differ from the serial run"
+echo "ok: the short channel on 2 processes bitwise the serial run"
 
 # Re-balancing: a cut placed far from equal counts (processor 0 holds the inflow reach
 # only), checked every 5 steps: the cuts move (hundreds of particles migrate at once, some
@@ -252,5 +271,17 @@ done
 [ "$merged" -ge 1 ] || fail "kill: no time reconstructed"
 echo "ok: a process killed at $(timeFolders "$k/processor0" | tail -1) s: $merged whole times reconstructed," \
      "$(grep -c 'not complete' "$k/log.reconstructPar" || true) incomplete ones named and skipped"
+# The killed run restarts (startFrom latestTime) from the latest time that every
+# processor holds.
+common="$( (timeFolders "$k/processor0"; timeFolders "$k/processor1") | sort -g | uniq -d | tail -1)"
+newest0="$(latestTime "$k/processor0")"
+newest1="$(latestTime "$k/processor1")"
+setEntry "$k/system/controlDict" endTime "$(awk -v t="$common" 'BEGIN { printf "%.10g", t + 0.004 }')"
+"$mpirun" -np 2 --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$k" -parallel \
+    > "$k/log.wcsphFoam.restart" 2>&1 || { tail -20 "$k/log.wcsphFoam.restart"; fail "kill: the restart failed"; }
+grep -q "Reading particles from $common/particles" "$k/log.wcsphFoam.restart" ||
+    { grep -m3 "Reading\|not on every" "$k/log.wcsphFoam.restart"; fail "kill: the restart did not start from $common"; }
+echo "ok: the killed run restarts from $common, the latest time both processors hold" \
+     "(processor0 $newest0, processor1 $newest1 before the restart)"
 
 echo "PASS: parallel runs"

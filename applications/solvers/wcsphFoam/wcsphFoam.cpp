@@ -82,8 +82,37 @@ int solve(const Args& args, const Parallel* par) {
         }
         processorLock.emplace(runDir, "wcsphFoam");
     }
-    const auto controlDict = io::Dictionary::read(caseFile(casePath, "system/controlDict"));
-    io::Time runTime(runDir, controlDict, args.found("-latestTime"));
+    auto controlDict = io::Dictionary::read(caseFile(casePath, "system/controlDict"));
+    bool latest = args.found("-latestTime");
+    if (par && (latest || io::TimeControls(controlDict).startFrom() == io::StartFrom::latestTime)) {
+        // The latest time that every processor holds (a processor killed while writing has
+        // an older newest time than the others): all start from it.
+        const auto times = io::Time::listTimes(runDir);
+        double newest[2] = {times.empty() ? -1e300 : times.back().first,
+                            times.empty() ? 1e300 : -times.back().first};
+        par->comm.minAll(newest, 2);
+        const double common = newest[0], newestAnywhere = -newest[1];
+        std::string name;
+        for (const auto& [v, n] : times) {
+            if (v == common) {
+                name = n;
+            }
+        }
+        double missing = name.empty() ? 1.0 : 0.0;
+        par->comm.maxAll(&missing, 1);
+        if (missing > 0.5) {
+            throw Error("no time folder is held by every processor (" + runDir.string() +
+                        "): decompose again");
+        }
+        if (newestAnywhere != common) {
+            std::cout << "Time " << newestAnywhere << " is not on every processor: starting "
+                      << "from " << name << ", the latest time all of them hold\n" << std::endl;
+        }
+        controlDict.set("startFrom", "startTime");
+        controlDict.set("startTime", name);
+        latest = false;
+    }
+    io::Time runTime(runDir, controlDict, latest);
     io::TimeFolder::removeStale(runDir);
     const solver::Settings settings = solver::readSettings(casePath, controlDict);
     ParticleSet ps = solver::readStartParticles(runTime, settings, casePath);
