@@ -54,8 +54,10 @@ void packWhole(const ParticleSet& ps, const std::vector<std::uint32_t>& which,
 /// Appends the particles of a whole-particle message; returns how many.
 std::size_t unpackWhole(const std::vector<char>& in, ParticleSet& ps) {
     if (in.size() % wholeBytes != 0) {
-        throw Error("parallel exchange: a particle message of " + std::to_string(in.size()) +
-                    " bytes is not a whole number of particles");
+        std::ostringstream m;
+        m << "parallel exchange: a particle message of " << in.size()
+          << " bytes is not a whole number of particles";
+        throw Error(m.str());
     }
     const std::size_t n = in.size() / wholeBytes;
     const char* at = in.data();
@@ -90,9 +92,10 @@ void packState(const ParticleSet& ps, const std::vector<std::uint32_t>& which,
 void unpackState(const std::vector<char>& in, const std::vector<std::uint32_t>& slots,
                  ParticleSet& ps, const char* side) {
     if (in.size() != slots.size() * stateBytes) {
-        throw Error(std::string("parallel exchange: the halo refresh from the ") + side +
-                    " holds " + std::to_string(in.size() / stateBytes) + " particles for " +
-                    std::to_string(slots.size()) + " halo copies");
+        std::ostringstream m;
+        m << "parallel exchange: the halo refresh from the " << side << " holds "
+          << in.size() / stateBytes << " particles for " << slots.size() << " halo copies";
+        throw Error(m.str());
     }
     const char* at = in.data();
     for (const std::uint32_t i : slots) {
@@ -117,9 +120,10 @@ struct Clock {
 SlabExchange::SlabExchange(Communicator& comm, Decomposition d, Scalar haloWidth)
     : comm_(comm), d_(std::move(d)), width_(haloWidth), rank_(comm.rank()) {
     if (comm.size() != d_.processors) {
-        throw Error("the decomposition has " + std::to_string(d_.processors) +
-                    " subdomains, the run " + std::to_string(comm.size()) +
-                    " processes (mpirun -np " + std::to_string(d_.processors) + ")");
+        std::ostringstream m;
+        m << "the decomposition has " << d_.processors << " subdomains, the run "
+          << comm.size() << " processes (mpirun -np " << d_.processors << ")";
+        throw Error(m.str());
     }
     lo_ = d_.lo(rank_);
     hi_ = d_.hi(rank_);
@@ -234,8 +238,9 @@ void SlabExchange::migrate(ParticleSet& ps) {
             }
         }
         if (round > d_.processors) {
-            throw Error("parallel exchange: particles still migrating after " +
-                        std::to_string(round) + " rounds");
+            std::ostringstream m;
+            m << "parallel exchange: particles still migrating after " << round << " rounds";
+            throw Error(m.str());
         }
     }
 }
@@ -329,8 +334,10 @@ void SlabExchange::permuted(const std::vector<std::uint32_t>& order) {
         return; // nothing to follow: between steps
     }
     if (order.size() != halo_.size()) {
-        throw Error("SlabExchange::permuted: a permutation of " + std::to_string(order.size()) +
-                    " for " + std::to_string(halo_.size()) + " particles");
+        std::ostringstream m;
+        m << "SlabExchange::permuted: a permutation of " << order.size() << " for "
+          << halo_.size() << " particles";
+        throw Error(m.str());
     }
     inverse_.resize(order.size());
     halo2_.resize(order.size());
