@@ -284,4 +284,32 @@ grep -q "Reading particles from $common/particles" "$k/log.wcsphFoam.restart" ||
 echo "ok: the killed run restarts from $common, the latest time both processors hold" \
      "(processor0 $newest0, processor1 $newest1 before the restart)"
 
+# 6. SIGTERM to the solver processes (what runParallel forwards): every processor writes
+# the same current time, and mpirun exits 0.
+sg="$tmpDir/signal"
+cp -r "$fresh" "$sg"
+setEntry "$sg/system/controlDict" endTime 5
+setEntry "$sg/system/controlDict" writeInterval 5
+"$decomposePar" -case "$sg" > "$sg/log.decomposePar" 2>&1 || fail "signal: decomposePar"
+"$mpirun" -np 2 --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$sg" -parallel \
+    > "$sg/log.wcsphFoam" 2>&1 &
+mpiPid=$!
+for _ in $(seq 1 200); do
+    grep -q '^Starting time loop' "$sg/log.wcsphFoam" 2> /dev/null && break
+    sleep 0.1
+done
+sleep 1
+pkill -TERM -P "$mpiPid" || fail "signal: no process to signal"
+set +e
+wait "$mpiPid"
+status=$?
+set -e
+[ "$status" -eq 0 ] || { tail -20 "$sg/log.wcsphFoam"; fail "signal: mpirun exited $status"; }
+t0="$(latestTime "$sg/processor0")" t1="$(latestTime "$sg/processor1")"
+[ "$t0" = "$t1" ] && [ "$t0" != 0 ] || fail "signal: processors hold $t0 and $t1"
+checkTimeFolder "$sg/processor0" "$t0"
+checkTimeFolder "$sg/processor1" "$t1"
+grep -qx 'End' "$sg/log.wcsphFoam" || fail "signal: no End"
+echo "ok: SIGTERM to the processes: both wrote $t0, mpirun exited 0"
+
 echo "PASS: parallel runs"
