@@ -150,6 +150,23 @@ solve "$ch"
 sameParticles "$ch" "$chp" 0.02 || fail "channel: 2 processes differ from the serial run"
 echo "ok: the short channel on 2 processes bitwise the serial run"
 
+# Particle shifting (sun2017 with the density correction: three more pair passes, which
+# read the neighbours' shifts) on 3 processes against the serial run.
+shs="$tmpDir/shiftSerial"
+cp -r "$fresh" "$shs"
+sed -i -E '/^shifting/,/^}/ s/^([[:space:]]*type[[:space:]]+)none;/\1sun2017;/' "$shs/system/sphSchemes"
+grep -Eq '^[[:space:]]*type[[:space:]]+sun2017;' "$shs/system/sphSchemes" || fail "shifting: not switched on"
+shp="$tmpDir/shiftParallel"
+cp -r "$shs" "$shp"
+solve "$shs"
+setEntry "$shp/system/decomposeParDict" numberOfSubdomains 3
+"$decomposePar" -case "$shp" > "$shp/log.decomposePar" 2>&1 || fail "shifting: decomposePar"
+"$mpirun" -np 3 --oversubscribe -x OMP_NUM_THREADS "$wcsphFoam" -case "$shp" -parallel \
+    > "$shp/log.wcsphFoam" 2>&1 || { tail -20 "$shp/log.wcsphFoam"; fail "shifting: wcsphFoam"; }
+"$reconstructPar" -case "$shp" > "$shp/log.reconstructPar" 2>&1 || fail "shifting: reconstructPar"
+sameParticles "$shs" "$shp" "$T" || fail "shifting: 3 processes differ from the serial run"
+echo "ok: particle shifting (sun2017) on 3 processes bitwise the serial run"
+
 # Re-balancing: a cut placed far from equal counts (processor 0 holds the inflow reach
 # only), checked every 5 steps: the cuts move (hundreds of particles migrate at once, some
 # across more than one slab on 3 processes) and the result is still the serial one.
