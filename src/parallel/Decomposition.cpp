@@ -37,7 +37,65 @@ std::string Decomposition::signature() const {
     return s.str();
 }
 
-std::string processorName(int r) { return "processor" + std::to_string(r); }
+std::string processorName(int r) {
+    std::string s = "processor"; // appended, not '+': GCC 12 -O3 warns -Wrestrict falsely
+    s.append(std::to_string(r));
+    return s;
+}
+
+std::vector<int> processorFolders(const fs::path& caseDir) {
+    std::vector<int> out;
+    for (const auto& e : fs::directory_iterator(caseDir)) {
+        const std::string n = e.path().filename().string();
+        if (e.is_directory() && n.rfind("processor", 0) == 0 && n.size() > 9 &&
+            n.find_first_not_of("0123456789", 9) == std::string::npos) {
+            out.push_back(std::stoi(n.substr(9)));
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+BufferState BufferState::read(const fs::path& file) {
+    const auto d = io::Dictionary::read(file);
+    BufferState b;
+    b.nextId = d.get<Label>("nextId");
+    b.entered = d.getOrDefault<Label>("entered", 0);
+    b.created = d.getOrDefault<Label>("created", 0);
+    b.toOutlet = d.getOrDefault<Label>("toOutlet", 0);
+    b.removed = d.getOrDefault<Label>("removed", 0);
+    b.backflow = d.getOrDefault<Label>("backflow", 0);
+    b.massIn = d.get<double>("massIn");
+    b.massOut = d.get<double>("massOut");
+    return b;
+}
+
+std::string BufferState::text() const {
+    std::ostringstream s;
+    s << std::setprecision(17);
+    s << io::foamFileHeader("ascii", "dictionary", "\"uniform\"", "buffers");
+    s << "// State of the inflow/outflow buffers, for an exact restart.\n";
+    s << "nextId      " << nextId << ";\n";
+    s << "entered     " << entered << ";\n";
+    s << "created     " << created << ";\n";
+    s << "toOutlet    " << toOutlet << ";\n";
+    s << "removed     " << removed << ";\n";
+    s << "backflow    " << backflow << ";\n";
+    s << "massIn      " << massIn << ";\n";
+    s << "massOut     " << massOut << ";\n";
+    return s.str();
+}
+
+void BufferState::merge(const BufferState& o) {
+    nextId = std::max(nextId, o.nextId);
+    entered += o.entered;
+    created += o.created;
+    toOutlet += o.toOutlet;
+    removed += o.removed;
+    backflow += o.backflow;
+    massIn += o.massIn;
+    massOut += o.massOut;
+}
 
 Decomposition cutAtEqualCounts(const std::vector<Scalar>& x, int processors, Scalar minCut,
                                Scalar maxCut, Scalar minWidth) {
@@ -51,36 +109,43 @@ Decomposition cutAtEqualCounts(const std::vector<Scalar>& x, int processors, Sca
         return d;
     }
     if (x.size() < static_cast<std::size_t>(processors)) {
-        throw Error("cannot split " + std::to_string(x.size()) + " particles over " +
-                    std::to_string(processors) + " processors");
+        std::ostringstream m;
+        m << "cannot split " << x.size() << " particles over " << processors << " processors";
+        throw Error(m.str());
     }
     std::vector<Scalar> s = x;
     std::sort(s.begin(), s.end());
     const std::size_t n = s.size();
     for (int k = 1; k < processors; ++k) {
         const std::size_t i = k * n / static_cast<std::size_t>(processors);
-        Scalar c = 0.5 * (s[i - 1] + s[i]);
-        c = std::clamp(c, minCut, maxCut);
-        d.cuts.push_back(c);
+        d.cuts.push_back(0.5 * (s[i - 1] + s[i]));
     }
-    // Keep every slab at least minWidth wide, moving cuts within [minCut, maxCut]: forward
-    // from the first, then back from the last.
-    for (std::size_t k = 1; k < d.cuts.size(); ++k) {
-        d.cuts[k] = std::max(d.cuts[k], d.cuts[k - 1] + minWidth);
-    }
-    if (!d.cuts.empty() && d.cuts.back() > maxCut) {
-        d.cuts.back() = maxCut;
-        for (std::size_t k = d.cuts.size() - 1; k-- > 0;) {
-            d.cuts[k] = std::min(d.cuts[k], d.cuts[k + 1] - minWidth);
-        }
-    }
+    fitCuts(d.cuts, minCut, maxCut, minWidth);
     try {
         checkCuts(d, minCut, maxCut, minWidth);
     } catch (const Error& e) {
-        throw Error(std::string("cannot cut the flume into ") + std::to_string(processors) +
-                    " slabs at equal particle counts: " + e.what() + "; use fewer subdomains");
+        std::ostringstream m;
+        m << "cannot cut the flume into " << processors << " slabs at equal particle counts: "
+          << e.what() << "; use fewer subdomains";
+        throw Error(m.str());
     }
     return d;
+}
+
+void fitCuts(std::vector<Scalar>& cuts, Scalar minCut, Scalar maxCut, Scalar minWidth) {
+    for (auto& c : cuts) {
+        c = std::clamp(c, minCut, maxCut);
+    }
+    // Every slab at least minWidth wide: forward from the first cut, then back from the last.
+    for (std::size_t k = 1; k < cuts.size(); ++k) {
+        cuts[k] = std::max(cuts[k], cuts[k - 1] + minWidth);
+    }
+    if (!cuts.empty() && cuts.back() > maxCut) {
+        cuts.back() = maxCut;
+        for (std::size_t k = cuts.size() - 1; k-- > 0;) {
+            cuts[k] = std::min(cuts[k], cuts[k + 1] - minWidth);
+        }
+    }
 }
 
 void checkCuts(const Decomposition& d, Scalar minCut, Scalar maxCut, Scalar minWidth) {
@@ -108,7 +173,9 @@ void checkCuts(const Decomposition& d, Scalar minCut, Scalar maxCut, Scalar minW
 void writeDecomposition(const fs::path& processorDir, const Decomposition& d, int processor) {
     std::ostringstream s;
     s << std::setprecision(17);
-    s << io::foamFileHeader("ascii", "dictionary", "\"" + processorName(processor) + "\"",
+    std::string location = "\"";
+    location.append(processorName(processor)).append("\"");
+    s << io::foamFileHeader("ascii", "dictionary", location,
                             "decomposition");
     s << "// Written by decomposePar: the slab of this processor folder. wcsphFoam -parallel and\n"
          "// reconstructPar refuse folders whose decompositions differ.\n";
@@ -141,13 +208,15 @@ Decomposition readDecomposition(const fs::path& processorDir, int processor) {
     }
     const int p = dict.get<int>("processor");
     if (processor >= 0 && p != processor) {
-        throw dict.error("processor", "says " + std::to_string(p) + " in the folder of processor " +
-                                          std::to_string(processor));
+        std::ostringstream m;
+        m << "says " << p << " in the folder of processor " << processor;
+        throw dict.error("processor", m.str());
     }
     d.cuts = dict.get<std::vector<Scalar>>("cuts");
     if (d.cuts.size() != static_cast<std::size_t>(d.processors - 1)) {
-        throw dict.error("cuts", "holds " + std::to_string(d.cuts.size()) + " cuts for " +
-                                     std::to_string(d.processors) + " subdomains");
+        std::ostringstream m;
+        m << "holds " << d.cuts.size() << " cuts for " << d.processors << " subdomains";
+        throw dict.error("cuts", m.str());
     }
     for (std::size_t k = 1; k < d.cuts.size(); ++k) {
         if (!(d.cuts[k] > d.cuts[k - 1])) {

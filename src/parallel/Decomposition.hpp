@@ -40,6 +40,10 @@ struct Decomposition {
 Decomposition cutAtEqualCounts(const std::vector<Scalar>& x, int processors, Scalar minCut,
                                Scalar maxCut, Scalar minWidth);
 
+/// Moves increasing cuts into [minCut, maxCut] and at least minWidth apart where it can
+/// (checkCuts says whether it could).
+void fitCuts(std::vector<Scalar>& cuts, Scalar minCut, Scalar maxCut, Scalar minWidth);
+
 /// Throws Error (saying which) unless the cuts increase, lie within [minCut, maxCut] and
 /// leave every slab between two cuts at least minWidth wide.
 void checkCuts(const Decomposition& d, Scalar minCut, Scalar maxCut, Scalar minWidth);
@@ -53,5 +57,21 @@ Decomposition readDecomposition(const std::filesystem::path& processorDir, int p
 
 /// "processor<r>"
 std::string processorName(int r);
+/// The N of every processorN folder of a case, sorted.
+std::vector<int> processorFolders(const std::filesystem::path& caseDir);
+
+/// <time>/uniform/buffers as decomposePar and reconstructPar handle it: the id counter and
+/// the buffers' traffic counters (the solver's own reader and writer are in wcsphFoam).
+struct BufferState {
+    Label nextId = 0;
+    Label entered = 0, created = 0, toOutlet = 0, removed = 0, backflow = 0;
+    double massIn = 0, massOut = 0;
+    /// Reads the file (InputError naming file and keyword on a missing entry).
+    static BufferState read(const std::filesystem::path& file);
+    /// The file's text (17 digits), for io::writeFileAtomic.
+    std::string text() const;
+    /// Counters added, the id counter the larger of the two.
+    void merge(const BufferState& o);
+};
 
 } // namespace wcsph::parallel

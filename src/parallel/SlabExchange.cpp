@@ -306,18 +306,7 @@ void SlabExchange::rebalance(const ParticleSet& ps) {
         }
     }
     // The constraints of decomposePar: buffers whole at the ends, slabs a halo wide.
-    for (auto& c : next.cuts) {
-        c = std::clamp(c, minCut_, maxCut_);
-    }
-    for (std::size_t c = 1; c < next.cuts.size(); ++c) {
-        next.cuts[c] = std::max(next.cuts[c], next.cuts[c - 1] + width_);
-    }
-    if (!next.cuts.empty() && next.cuts.back() > maxCut_) {
-        next.cuts.back() = maxCut_;
-        for (std::size_t c = next.cuts.size() - 1; c-- > 0;) {
-            next.cuts[c] = std::min(next.cuts[c], next.cuts[c + 1] - width_);
-        }
-    }
+    fitCuts(next.cuts, minCut_, maxCut_, width_);
     try {
         checkCuts(next, minCut_, maxCut_, width_);
     } catch (const Error&) {

@@ -41,20 +41,6 @@ const char* const description =
     "into\nslabs along x at equal particle counts (system/decomposeParDict: "
     "numberOfSubdomains,\nmethod simple), written to processor<N>/<time>.";
 
-/// The processorN folders of a case, by N.
-std::vector<int> processorFolders(const fs::path& caseDir) {
-    std::vector<int> out;
-    for (const auto& e : fs::directory_iterator(caseDir)) {
-        const std::string n = e.path().filename().string();
-        if (e.is_directory() && n.rfind("processor", 0) == 0 && n.size() > 9 &&
-            n.find_first_not_of("0123456789", 9) == std::string::npos) {
-            out.push_back(std::stoi(n.substr(9)));
-        }
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 struct DecomposeDict {
     int processors = 1;
     std::vector<Scalar> cuts; ///< given by the user (else at equal counts)
@@ -103,24 +89,17 @@ DecomposeDict readDecomposeDict(const fs::path& caseDir) {
     return out;
 }
 
+/// Processor 0 keeps the counters (it owns the inflow, and the sum over processors must give
+/// the case's totals back); the others start them at 0. The id counter is everywhere: only
+/// processor 0 creates particles.
 std::string buffersFor(const fs::path& file, int processor) {
-    // Processor 0 keeps the counters (it owns the inflow, and the sum over processors
-    // must give the case's totals back); the others start them at 0. The id counter is
-    // everywhere: only processor 0 creates particles.
-    const auto d = io::Dictionary::read(file);
-    std::ostringstream s;
-    s << std::setprecision(17);
-    s << io::foamFileHeader("ascii", "dictionary", "\"uniform\"", "buffers");
-    s << "// State of the inflow/outflow buffers, for an exact restart.\n";
-    s << "nextId      " << d.get<Label>("nextId") << ";\n";
-    for (const char* k : {"entered", "created", "toOutlet", "removed", "backflow"}) {
-        s << std::left << std::setw(12) << k << (processor == 0 ? d.getOrDefault<Label>(k, 0) : 0)
-          << ";\n";
+    parallel::BufferState b = parallel::BufferState::read(file);
+    if (processor != 0) {
+        parallel::BufferState zero;
+        zero.nextId = b.nextId;
+        b = zero;
     }
-    for (const char* k : {"massIn", "massOut"}) {
-        s << std::left << std::setw(12) << k << (processor == 0 ? d.get<double>(k) : 0.0) << ";\n";
-    }
-    return s.str();
+    return b.text();
 }
 
 int decompose(const Args& args) {
@@ -172,7 +151,7 @@ int decompose(const Args& args) {
     const fs::path particlesDir = caseDir / timeName / "particles";
     const ParticleSet ps = io::readParticles(particlesDir);
 
-    const auto existing = processorFolders(caseDir);
+    const auto existing = parallel::processorFolders(caseDir);
     if (!existing.empty()) {
         if (!args.found("-force")) {
             throw Error("case " + caseDir.string() + " is already decomposed (" +

@@ -38,19 +38,6 @@ const char* const description =
     "<time>/particles\n(ordered by particle id), uniform/time and the buffers' state "
     "(counters summed, the id counter\nthe largest).";
 
-std::vector<int> processorFolders(const fs::path& caseDir) {
-    std::vector<int> out;
-    for (const auto& e : fs::directory_iterator(caseDir)) {
-        const std::string n = e.path().filename().string();
-        if (e.is_directory() && n.rfind("processor", 0) == 0 && n.size() > 9 &&
-            n.find_first_not_of("0123456789", 9) == std::string::npos) {
-            out.push_back(std::stoi(n.substr(9)));
-        }
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 /// Whether processor folder 'dir' holds time 'name' whole: particles/ with every field, and
 /// uniform/time (written last by the solver into the temporary it renames).
 bool holdsTime(const fs::path& dir, const std::string& name) {
@@ -59,29 +46,11 @@ bool holdsTime(const fs::path& dir, const std::string& name) {
 }
 
 std::string mergedBuffers(const std::vector<fs::path>& files) {
-    Label nextId = 0;
-    std::map<std::string, Label> counts;
-    double massIn = 0, massOut = 0;
-    for (const auto& f : files) {
-        const auto d = io::Dictionary::read(f);
-        nextId = std::max(nextId, d.get<Label>("nextId"));
-        for (const char* k : {"entered", "created", "toOutlet", "removed", "backflow"}) {
-            counts[k] += d.getOrDefault<Label>(k, 0);
-        }
-        massIn += d.get<double>("massIn");
-        massOut += d.get<double>("massOut");
+    parallel::BufferState all = parallel::BufferState::read(files.front());
+    for (std::size_t k = 1; k < files.size(); ++k) {
+        all.merge(parallel::BufferState::read(files[k]));
     }
-    std::ostringstream s;
-    s << std::setprecision(17);
-    s << io::foamFileHeader("ascii", "dictionary", "\"uniform\"", "buffers");
-    s << "// State of the inflow/outflow buffers, for an exact restart.\n";
-    s << "nextId      " << nextId << ";\n";
-    for (const char* k : {"entered", "created", "toOutlet", "removed", "backflow"}) {
-        s << std::left << std::setw(12) << k << counts[k] << ";\n";
-    }
-    s << "massIn      " << massIn << ";\n";
-    s << "massOut     " << massOut << ";\n";
-    return s.str();
+    return all.text();
 }
 
 int reconstruct(const Args& args) {
@@ -90,7 +59,7 @@ int reconstruct(const Args& args) {
         throw Error(caseDir.string() + ": no such case directory");
     }
     const CaseLock lock(caseDir, "reconstructPar");
-    const auto procs = processorFolders(caseDir);
+    const auto procs = parallel::processorFolders(caseDir);
     if (procs.empty()) {
         throw Error("case " + caseDir.string() + " has no processor folders (run decomposePar "
                     "and wcsphFoam -parallel first)");
