@@ -110,20 +110,11 @@ template <class Kernel, bool single = false> struct FluidForces {
                     const T FV = simd::keep(Kl.FIn(r2) * simd::load<T>(V + j), in);
                     sph::fluidPair(se, state<T>(j), rx, ry, r2, FV, in, ce, s);
                 });
-            sph::FluidSums<double> sum;
             if constexpr (f32) {
-                sum = sph::laneSumsDouble(s);
+                finish(i, si, sph::laneSumsDouble(s), count, m);
             } else {
-                sum = sph::laneSums(s);
+                finish(i, si, sph::laneSums(s), count, m);
             }
-            const sph::FluidRates<double> r = sph::fluidRates(si, sum, c);
-            const Vector2 acc1(r.ax, r.ay);
-            acc[i] = acc1;
-            drho[i] = r.drho;
-            m.a2 = std::max(m.a2, acc1.squaredNorm());
-            m.visc = std::max(m.visc, c.h * sum.piMax);
-            m.u2 = std::max(m.u2, si.ux * si.ux + si.uy * si.uy);
-            m.count += count;
         }
     }
 
@@ -162,18 +153,24 @@ template <class Kernel, bool single = false> struct FluidForces {
                     sph::fluidPair(se, sph::PairState<T>{f[1], f[2], f[3], f[4]}, rx, ry, r2, FV,
                                    in, ce, s);
                 });
-            const sph::FluidSums<double> sum = sph::laneSumsDouble(s);
-            const sph::FluidRates<double> r = sph::fluidRates(si, sum, c);
-            const Vector2 acc1(r.ax, r.ay);
-            acc[i] = acc1;
-            drho[i] = r.drho;
-            m.a2 = std::max(m.a2, acc1.squaredNorm());
-            m.visc = std::max(m.visc, c.h * sum.piMax);
-            m.u2 = std::max(m.u2, si.ux * si.ux + si.uy * si.uy);
-            m.count += count;
+            finish(i, si, sph::laneSumsDouble(s), count, m);
         }
     }
 #endif
+
+    /// Particle i's rates from its summed pair terms, and its part of the step's extremes.
+    [[gnu::always_inline]] void finish(std::ptrdiff_t i, const sph::PairState<double>& si,
+                                       const sph::FluidSums<double>& sum, std::uint64_t count,
+                                       ForceMax& m) const {
+        const sph::FluidRates<double> r = sph::fluidRates(si, sum, c);
+        const Vector2 acc1(r.ax, r.ay);
+        acc[i] = acc1;
+        drho[i] = r.drho;
+        m.a2 = std::max(m.a2, acc1.squaredNorm());
+        m.visc = std::max(m.visc, c.h * sum.piMax);
+        m.u2 = std::max(m.u2, si.ux * si.ux + si.uy * si.uy);
+        m.count += count;
+    }
 
     [[gnu::always_inline]] sph::PairState<double> stateDouble(std::size_t i) const {
         return {a.ux[i], a.uy[i], a.rho[i], a.p[i]};
