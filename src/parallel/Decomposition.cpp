@@ -43,6 +43,21 @@ std::string processorName(int r) {
     return s;
 }
 
+Rebalancing readRebalancing(const io::Dictionary& d) {
+    Rebalancing r;
+    r.interval = d.getOrDefault<int>("rebalanceInterval", r.interval);
+    if (r.interval < 0) {
+        throw d.error("rebalanceInterval", "must be 0 (never) or a number of steps");
+    }
+    r.maxImbalance = d.getOrDefault<double>("maxImbalance", r.maxImbalance);
+    if (!(r.maxImbalance >= 0 && r.maxImbalance < 10)) {
+        std::ostringstream m;
+        m << "expected a fraction in [0, 10), found " << r.maxImbalance;
+        throw d.error("maxImbalance", m.str());
+    }
+    return r;
+}
+
 std::vector<int> processorFolders(const fs::path& caseDir) {
     std::vector<int> out;
     for (const auto& e : fs::directory_iterator(caseDir)) {

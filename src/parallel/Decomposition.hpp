@@ -9,6 +9,7 @@
 /// solver and reconstructPar can refuse folders from another decomposition.
 
 #include "core/Types.hpp"
+#include "io/dictionary/Dictionary.hpp"
 
 #include <filesystem>
 #include <string>
@@ -54,6 +55,16 @@ void writeDecomposition(const std::filesystem::path& processorDir, const Decompo
                         int processor);
 /// Reads the file and checks that it names 'processor' (when >= 0).
 Decomposition readDecomposition(const std::filesystem::path& processorDir, int processor);
+
+/// decomposeParDict's re-balancing entries (defaults when absent): every `interval` steps
+/// (rebalanceInterval, 0: never) the slabs are re-cut when the largest holds more than
+/// (1 + maxImbalance) times the mean. Read by decomposePar (to refuse a bad value before
+/// anything runs) and by wcsphFoam -parallel.
+struct Rebalancing {
+    int interval = 100;
+    double maxImbalance = 0.05;
+};
+Rebalancing readRebalancing(const io::Dictionary& decomposeParDict);
 
 /// "processor<r>"
 std::string processorName(int r);

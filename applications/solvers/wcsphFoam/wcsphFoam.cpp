@@ -125,23 +125,13 @@ int solve(const Args& args, const Parallel* par) {
         exchange = std::make_unique<parallel::SlabExchange>(
             par->comm, d,
             solvers::WcsphScheme::haloWidth(settings.scheme));
-        // Re-balancing (system/decomposeParDict): every rebalanceInterval steps, when the
-        // largest slab holds more than (1 + maxImbalance) times the mean.
-        int interval = 100;
-        double imbalance = 0.05;
-        if (fs::exists(casePath / "system" / "decomposeParDict")) {
-            const auto dd =
-                io::Dictionary::read(caseFile(casePath, "system/decomposeParDict"));
-            interval = dd.getOrDefault<int>("rebalanceInterval", interval);
-            if (interval < 0) {
-                throw dd.error("rebalanceInterval", "must be 0 (never) or a number of steps");
-            }
-            imbalance = dd.getOrDefault<double>("maxImbalance", imbalance);
-            if (!(imbalance >= 0 && imbalance < 10)) {
-                throw dd.error("maxImbalance", "expected a fraction in [0, 10), found " +
-                                                   std::to_string(imbalance));
-            }
-        }
+        const parallel::Rebalancing rb =
+            fs::exists(casePath / "system" / "decomposeParDict")
+                ? parallel::readRebalancing(
+                      io::Dictionary::read(caseFile(casePath, "system/decomposeParDict")))
+                : parallel::Rebalancing{};
+        const int interval = rb.interval;
+        const double imbalance = rb.maxImbalance;
         const solver::CutLimits limits = solver::cutLimits(settings);
         exchange->setRebalancing(interval, imbalance, limits.minCut, limits.maxCut);
         double t[2] = {runTime.value(), -runTime.value()};

@@ -85,6 +85,7 @@ DecomposeDict readDecomposeDict(const fs::path& caseDir) {
                                       std::to_string(out.processors - 1));
         }
     }
+    (void)parallel::readRebalancing(d); // checked here, used by wcsphFoam -parallel
     out.dict = std::make_unique<io::Dictionary>(d);
     return out;
 }
