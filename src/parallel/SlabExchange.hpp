@@ -21,7 +21,7 @@ namespace wcsph::parallel {
 
 class SlabExchange final : public solvers::DomainExchange {
 public:
-    /// haloWidth: solvers::WcsphScheme::haloWidth(); every slab must be at least that wide
+    /// haloWidth: solvers::WcsphScheme::haloWidth(params); every slab must be at least that wide
     /// (Error otherwise, naming the slab).
     SlabExchange(Communicator& comm, Decomposition d, Scalar haloWidth);
 

@@ -56,7 +56,6 @@ Scalar WcsphScheme::haloWidth(const SchemeParams& p) {
     return 5.0 * (makePairLoops(p)->support() + p.skin * p.h);
 }
 
-Scalar WcsphScheme::haloWidth() const { return 5.0 * (loops_->support() + params_.skin * params_.h); }
 
 void WcsphScheme::reduceTotals() {
     if (!exchange_) {

@@ -76,7 +76,6 @@ public:
     /// the ghosts they read, their mirror nodes' neighbours within 1.25 more; shifting
     /// chains three passes.
     static Scalar haloWidth(const SchemeParams& params);
-    Scalar haloWidth() const;
     /// Parallel runs: particle-steps, interactions and the closest wall distance summed or
     /// reduced over all processors (collective; call it on every processor, once, before the
     /// summary). Serial runs: nothing to do.
