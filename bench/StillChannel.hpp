@@ -60,7 +60,6 @@ inline StillChannel makeStillChannel(std::int64_t nFluid, double dx = 0.001) {
     o.rho0 = spec.fluid.rho0;
     o.c0 = spec.fluid.c0;
     o.g = spec.fluid.g;
-    o.bedY = 0;
     return c;
 }
 

@@ -1,6 +1,8 @@
 #include "generation/CaseGeometry.hpp"
 
 #include "core/Limits.hpp"
+#include "generation/BasinGeometry.hpp"
+#include "generation/BasinInput.hpp"
 #include "generation/ChannelGeometry.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
 
@@ -75,6 +77,8 @@ Scalar upstreamVelocity(const Dictionary& d, const Dictionary& up, Scalar h1, Sc
         break;
     case UpstreamGiven::discharge:
         u = getGreaterThan(up, key, 0.0) / h1;
+        break;
+    case UpstreamGiven::gate: // not an entry: set by the caller
         break;
     }
     if (!(std::isfinite(u) && u > 0 && u <= limits::maxVelocity)) {
@@ -195,17 +199,48 @@ void checkCells(const Box& box, Scalar h, const Dictionary& d, const std::string
 
 void parseChannel(const Dictionary& d, CaseGeometry& in) {
     d.checkKeys({"type", "dx", "nWallLayers", "c0", "soundSpeedFactor", "length", "height",
-                 "jumpPosition", "upstream", "downstream", "inflow", "outflow"});
+                 "jumpPosition", "upstream", "downstream", "inflow", "outflow", "bed", "blocks",
+                 "gate"});
     auto& c = in.channel;
     c.dx = getGreaterThan(d, "dx", 0.0);
     c.nWallLayers = layers(d, "nWallLayers");
     in.lengthGiven = getGreaterThan(d, "length", 0.0);
+    c.basin = readBasin(d, true, c.dx, c.nWallLayers, in.warnings);
+    const bool gate = c.basin.gate.has_value();
 
     const Scalar g = -in.g.y();
     const Dictionary& up = d.subDict("upstream");
     up.checkKeys({"depth", "velocity", "froude", "discharge"});
     c.upstream.depth = getGreaterThan(up, "depth", 0.0);
-    c.upstream.velocity = upstreamVelocity(d, up, c.upstream.depth, g, in.upstreamGiven);
+    if (gate && !up.found("velocity") && !up.found("froude") && !up.found("discharge")) {
+        // The reservoir's discharge from the energy equation through the gate.
+        const GateSpec& gt = *c.basin.gate;
+        if (!(c.upstream.depth > gt.contraction * gt.opening)) {
+            throw up.error("depth", "the reservoir depth " + str(c.upstream.depth) +
+                                        " m must exceed the contracted jet Cc a = " +
+                                        str(gt.contraction * gt.opening) + " m");
+        }
+        in.upstreamGiven = UpstreamGiven::gate;
+        c.upstream.velocity =
+            gateDischarge(c.upstream.depth, gt.opening, gt.contraction, g) / c.upstream.depth;
+    } else {
+        c.upstream.velocity = upstreamVelocity(d, up, c.upstream.depth, g, in.upstreamGiven);
+    }
+    if (gate) {
+        // The jet at the vena contracta carries the reservoir's discharge.
+        const GateSpec& gt = *c.basin.gate;
+        c.jet.depth = gt.contraction * gt.opening;
+        c.jet.velocity = c.upstream.depth * c.upstream.velocity / c.jet.depth;
+        if (!(froudeNumber(c.jet.velocity, c.jet.depth, g) > 1)) {
+            throw up.error(upstreamKeyword(in.upstreamGiven),
+                           "the discharge " + str(c.upstream.depth * c.upstream.velocity) +
+                               " m2/s through the contracted depth Cc a = " + str(c.jet.depth) +
+                               " m gives a subcritical jet (Fr = " +
+                               str(froudeNumber(c.jet.velocity, c.jet.depth, g)) +
+                               "): no free jump forms below the gate; raise the discharge or "
+                               "leave it out (the energy equation sets it)");
+        }
+    }
     const std::string upKey = upstreamKeyword(in.upstreamGiven); // the entry that set U1
     const Dictionary down = d.subDictOrEmpty("downstream");
     down.checkKeys({"depth", "velocity"});
@@ -249,17 +284,21 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
         checkCount(c.upstream.depth, up, "depth");
     }
     // Refused before Belanger's depth (which a subcritical Fr1 would make below h1).
-    checkSupercritical(up, in.upstreamGiven, c.upstream.depth, c.upstream.velocity, g);
+    if (!gate) {
+        checkSupercritical(up, in.upstreamGiven, c.upstream.depth, c.upstream.velocity, g);
+    }
+    // The supercritical state the jump starts from: the inflow, or the gate's jet.
+    const FlowState& supercritical = gate ? c.jet : c.upstream;
 
     if (!in.downstreamDepthGiven) {
-        c.downstream.depth = belangerDepth(c.upstream.depth, c.upstream.velocity, g);
+        c.downstream.depth = belangerDepth(supercritical.depth, supercritical.velocity, g);
         if (!(std::isfinite(c.downstream.depth) && c.downstream.depth > 0.5 * dx)) {
             throw up.error(upKey,
                            "U1 = " + str(c.upstream.velocity) + " m/s over the depth " +
                                str(c.upstream.depth) + " m gives a downstream (Belanger) depth "
                                "of " + str(c.downstream.depth) + " m, which holds no particle "
                                "row at dx = " + str(dx) + " (upstream Froude number " +
-                               str(froudeNumber(c.upstream.velocity, c.upstream.depth, g)) +
+                               str(froudeNumber(supercritical.velocity, supercritical.depth, g)) +
                                "); give downstream { depth ...; }");
         }
         checkCount(std::max(c.upstream.depth, c.downstream.depth), up, upKey);
@@ -328,20 +367,35 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     const Scalar head = c.upstream.depth + c.upstream.velocity * c.upstream.velocity / (2 * g);
     const bool headSetsTop =
         !in.heightGiven && head > 3 * std::max(c.upstream.depth, c.downstream.depth);
-    checkCells(channelDomain(c, in.channelHeight), in.h(), in.heightGiven ? d : up,
+    // A basin's top is the height above its highest bed point.
+    c.top = in.channelHeight;
+    if (c.basin.active()) {
+        Scalar highest = 0;
+        for (const Vector2& p : c.basin.bed) {
+            highest = std::max(highest, p.y());
+        }
+        highest = std::max(highest, bedLevel(c.basin.bed, 0));
+        c.top = highest + in.channelHeight;
+        checkChannelBasin(d, c);
+    }
+    checkCells(caseDomain(in), in.h(), in.heightGiven ? d : up,
                in.heightGiven ? "height" : (headSetsTop ? upKey : std::string("depth")),
                in.channelHeight);
 
     in.waveSpeed = channelWaveSpeed(c.upstream, c.downstream, g);
+    if (gate) {
+        in.waveSpeed = std::max(in.waveSpeed, channelWaveSpeed(c.jet, c.jet, g));
+    }
 }
 
 void parseTank(const Dictionary& d, CaseGeometry& in) {
     d.checkKeys({"type", "dx", "nWallLayers", "c0", "soundSpeedFactor", "length", "depth",
-                 "wallHeight", "column"});
+                 "wallHeight", "column", "bed", "blocks", "gate"});
     auto& t = in.tank;
     t.dx = getGreaterThan(d, "dx", 0.0);
     const Scalar dx = t.dx;
     t.nWallLayers = layers(d, "nWallLayers");
+    t.basin = readBasin(d, false, dx, t.nWallLayers, in.warnings);
     in.lengthGiven = getGreaterThan(d, "length", 0.0);
     t.depth = getGreaterThan(d, "depth", 0.0);
     const Dictionary* colDict = nullptr;
@@ -396,6 +450,9 @@ void parseTank(const Dictionary& d, CaseGeometry& in) {
         }
     } else {
         t.wallHeight = defaultWallHeight(t);
+    }
+    if (t.basin.active()) {
+        checkTankBasin(d, t);
     }
     in.waveSpeed = tankWaveSpeed(t.depth, t.column, -in.g.y());
 }
@@ -490,6 +547,8 @@ const char* upstreamKeyword(UpstreamGiven g) {
         return "froude";
     case UpstreamGiven::discharge:
         return "discharge";
+    case UpstreamGiven::gate:
+        return "depth";
     case UpstreamGiven::velocity:
         break;
     }
@@ -500,16 +559,45 @@ ChannelHydraulics channelHydraulics(const CaseGeometry& in) {
     const auto& c = in.channel;
     const Scalar g = -in.g.y();
     ChannelHydraulics hy;
-    hy.fr1 = froudeNumber(c.upstream.velocity, c.upstream.depth, g);
-    hy.belangerDepth = belangerDepth(c.upstream.depth, c.upstream.velocity, g);
-    hy.continuityDepth = c.upstream.depth * c.upstream.velocity / c.downstream.velocity;
+    // With a gate the jump starts from the jet, not from the reservoir.
+    const FlowState& s1 = c.basin.gate ? c.jet : c.upstream;
+    hy.fr1 = froudeNumber(s1.velocity, s1.depth, g);
+    hy.belangerDepth = belangerDepth(s1.depth, s1.velocity, g);
+    hy.continuityDepth = s1.depth * s1.velocity / c.downstream.velocity;
     hy.relativeDifference =
         std::abs(hy.belangerDepth - hy.continuityDepth) / hy.belangerDepth;
     return hy;
 }
 
-ParticleSet generate(const CaseGeometry& in) {
-    return in.type == CaseType::channel ? generateChannel(in.channel) : generateTank(in.tank);
+bool hasBasin(const CaseGeometry& in) {
+    return in.type == CaseType::channel ? in.channel.basin.active() : in.tank.basin.active();
+}
+
+std::vector<PatchRange> singlePatch(const CaseGeometry& in, const ParticleSet& ps) {
+    return {{in.type == CaseType::channel ? "bed" : "walls", 0,
+             static_cast<Label>(ps.count(ParticleKind::wall))}};
+}
+
+GeneratedParticles generatePatches(const CaseGeometry& in) {
+    if (hasBasin(in)) {
+        return in.type == CaseType::channel ? generateBasinChannel(in.channel)
+                                            : generateBasinTank(in.tank);
+    }
+    GeneratedParticles out;
+    out.particles =
+        in.type == CaseType::channel ? generateChannel(in.channel) : generateTank(in.tank);
+    out.patches = singlePatch(in, out.particles);
+    return out;
+}
+
+ParticleSet generate(const CaseGeometry& in) { return generatePatches(in).particles; }
+
+Box caseDomain(const CaseGeometry& in) {
+    if (in.type == CaseType::channel) {
+        return in.channel.basin.active() ? basinChannelDomain(in.channel)
+                                         : channelDomain(in.channel, in.channelHeight);
+    }
+    return in.tank.basin.active() ? basinTankDomain(in.tank) : tankDomain(in.tank);
 }
 
 } // namespace wcsph::generation

@@ -5,6 +5,7 @@
 /// sound speed, validated. Every user error is a wcsph::InputError naming the file, the line
 /// and the keyword; what is odd but allowed goes to 'warnings'.
 
+#include "generation/BasinGeometry.hpp"
 #include "generation/GeometrySpecs.hpp"
 #include "io/dictionary/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
@@ -17,8 +18,9 @@ namespace wcsph::generation {
 enum class CaseType { channel, tank };
 
 /// Which entry of the upstream sub-dictionary set the inflow speed: exactly one of
-/// velocity (U1), froude (Fr1 = U1 / sqrt(g h1)) or discharge (q = h1 U1, per unit width).
-enum class UpstreamGiven { velocity, froude, discharge };
+/// velocity (U1), froude (Fr1 = U1 / sqrt(g h1)) or discharge (q = h1 U1, per unit width); with
+/// a gate and none of them, the energy equation through the gate (its keyword: "depth").
+enum class UpstreamGiven { velocity, froude, discharge, gate };
 
 /// The keyword of an UpstreamGiven ("velocity", "froude", "discharge").
 const char* upstreamKeyword(UpstreamGiven g);
@@ -27,7 +29,7 @@ struct CaseGeometry {
     CaseType type = CaseType::channel;
     ChannelSpec channel;      ///< type channel
     TankSpec tank;            ///< type tank
-    Scalar channelHeight = 0; ///< channel top for the cell grid [m]
+    Scalar channelHeight = 0; ///< channel top for the cell grid [m] (above the highest bed)
     bool heightGiven = false; ///< false: defaultChannelHeight()
     Scalar lengthGiven = 0;   ///< length as written (before rounding to dx)
     UpstreamGiven upstreamGiven = UpstreamGiven::velocity;
@@ -62,7 +64,17 @@ void readCaseGeometry(const io::Dictionary& generateDict, const io::Dictionary& 
 
 ChannelHydraulics channelHydraulics(const CaseGeometry& geometry);
 
-/// The particles of the case (walls, inlet, fluid, outlet; ids 0..N-1 in that order).
+/// The particles of the case (walls, inlet, fluid, outlet; ids 0..N-1 in that order) and the
+/// wall patches (ghost id ranges: "bed" of a flat channel, "walls" of a plain tank, the
+/// bed, side walls, blocks and gate of a basin).
+GeneratedParticles generatePatches(const CaseGeometry& geometry);
+/// The particles alone.
 ParticleSet generate(const CaseGeometry& geometry);
+/// The one patch of a case without a basin: every wall particle ("bed" or "walls").
+std::vector<PatchRange> singlePatch(const CaseGeometry& geometry, const ParticleSet& ps);
+/// Whether the case has a bed polyline, blocks or a gate.
+bool hasBasin(const CaseGeometry& geometry);
+/// The solver's cell-grid box of the case.
+Box caseDomain(const CaseGeometry& geometry);
 
 } // namespace wcsph::generation

@@ -6,6 +6,8 @@
 #include "core/Types.hpp"
 
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace wcsph::generation {
 
@@ -22,6 +24,31 @@ struct FlowState {
     Scalar velocity = 0;
 };
 
+/// A named solid block on (or above) the bed: its outline, closed, in absolute coordinates.
+struct BlockSpec {
+    std::string name;
+    std::vector<Vector2> outline;
+};
+
+/// A vertical sluice gate: a plate from bed + opening upwards at x (its upstream face), of
+/// the given thickness; the reservoir upstream of it is fed by the inflow buffer.
+struct GateSpec {
+    Scalar x = 0;         ///< upstream face [m]
+    Scalar opening = 0;   ///< height of the lip above the bed [m]
+    Scalar thickness = 0; ///< [m]
+    /// Cc, the contraction coefficient the initial jet and the default discharge assume.
+    Scalar contraction = 0.61;
+};
+
+/// The bed and structures of a basin (jumpGenerateDict bed, blocks, gate); empty: the flat
+/// bed at y = 0 of the plain channel and tank.
+struct BasinSpec {
+    std::vector<Vector2> bed; ///< polyline, x non-decreasing; extended level at both ends
+    std::vector<BlockSpec> blocks;
+    std::optional<GateSpec> gate;
+    bool active() const { return !bed.empty() || !blocks.empty() || gate.has_value(); }
+};
+
 /// A flat open channel: bed, inflow buffer, fluid in two states, outflow buffer.
 struct ChannelSpec {
     Scalar dx = 0.001;        ///< lattice spacing [m]
@@ -33,6 +60,10 @@ struct ChannelSpec {
     int inflowLayers = 4;
     int outflowLayers = 4;
     HydrostaticParams fluid;
+    BasinSpec basin; ///< bed and structures; with a gate, 'upstream' is the reservoir
+    /// With a gate: the jet state between the gate and jumpPosition (the contracted depth).
+    FlowState jet;
+    Scalar top = 0; ///< the channel top for the grid and the gate [m] (basins)
 };
 
 /// A column of still water held at x < length at the start of a dam-break run.
@@ -49,6 +80,9 @@ struct TankSpec {
     std::optional<DamColumn> column;
     int nWallLayers = 4;
     HydrostaticParams fluid;
+    /// Bed and blocks (no gate); with them 'depth' and the column's depth are water levels
+    /// above y = 0.
+    BasinSpec basin;
 };
 
 /// An axis-aligned box [min, max].

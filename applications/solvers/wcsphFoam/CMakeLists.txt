@@ -5,7 +5,7 @@ target_include_directories(wcsph_solverSettings PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(wcsph_solverSettings PUBLIC wcsph_solvers wcsph_fields wcsph_case
                                                   wcsph_dictionary wcsph_core)
 
-add_executable(wcsphFoam wcsphFoam.cpp SolverOutput.cpp)
+add_executable(wcsphFoam wcsphFoam.cpp SolverOutput.cpp ForceFunctions.cpp)
 target_link_libraries(wcsphFoam PRIVATE wcsph_solverSettings wcsph_parallel wcsph_solvers
                                         wcsph_fields wcsph_case wcsph_dictionary wcsph_core)
 if(WCSPH_MPI)

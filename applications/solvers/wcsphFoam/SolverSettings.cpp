@@ -83,6 +83,7 @@ boundaries::BufferZone readZone(const io::Dictionary& pp, const std::string& nam
                                       showValue(limits::maxVelocity) + " m/s");
     }
     z.layers = getInRangeOrDefault(d, "layers", limits::minLayers, limits::maxLayers, 4);
+    z.bedY = d.found("bedY") ? finite(d, "bedY") : 0.0;
     if (!(z.xEnd > z.xStart)) {
         throw d.error("xEnd", "must be greater than xStart");
     }
@@ -261,9 +262,10 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
             continue;
         }
         const io::Dictionary& d = particles.subDict(name);
-        if (!(z.depth < p.hi.y())) {
-            throw d.error("depth", "buffer depth " + showValue(z.depth) +
-                                       " m is above the top of the domain box " +
+        if (!(z.bedY + z.depth < p.hi.y() && z.bedY > p.lo.y())) {
+            throw d.error("depth", "buffer level " + showValue(z.bedY + z.depth) +
+                                       " m (bed " + showValue(z.bedY) + " m) lies outside the "
+                                       "domain box " + showValue(p.lo.y()) + " .. " +
                                        showValue(p.hi.y()) + " m");
         }
         if (!(z.xStart >= p.lo.x() && z.xEnd <= p.hi.x())) {
@@ -277,7 +279,6 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     o.rho0 = p.eos.rho0;
     o.c0 = p.eos.c0;
     o.g = std::abs(p.g.y());
-    o.bedY = 0;
     return s;
 }
 

@@ -1,5 +1,7 @@
 #include "StartState.hpp"
 
+#include "core/BedProfile.hpp"
+
 #include "core/Args.hpp"
 #include "core/Error.hpp"
 #include "io/dictionary/Dictionary.hpp"
@@ -121,6 +123,9 @@ void checkStartParticles(const io::Time& runTime, const fs::path& particlesDir,
     const bool tank = props.getOrDefault<std::string>("type", "channel") == "tank";
     const double length = tank ? props.get<double>("length") : 0.0;
     const fs::path positions = particlesDir / "positions";
+    // A basin's bed (jumpGenerate's polyline); y = 0 otherwise.
+    const std::vector<Vector2> bed =
+        props.found("bed") ? props.get<std::vector<Vector2>>("bed") : std::vector<Vector2>{};
 
     for (std::size_t i = 0; i < ps.size(); ++i) {
         const Vector2& x = ps.position[i];
@@ -128,8 +133,9 @@ void checkStartParticles(const io::Time& runTime, const fs::path& particlesDir,
         if (!x.allFinite() || !(x.x() >= lo.x() && x.x() <= hi.x() && x.y() >= lo.y() && x.y() <= hi.y())) {
             why = "is outside the domain box " + point(lo) + " - " + point(hi) +
                   " of constant/particleProperties";
-        } else if (ps.kind[i] == ParticleKind::fluid && x.y() < -dx) {
-            why = "is below the bed (y = 0): fluid must start on the fluid side of the walls";
+        } else if (ps.kind[i] == ParticleKind::fluid && x.y() < bedLevel(bed, x.x()) - dx) {
+            why = "is below the bed (y = " + num(bedLevel(bed, x.x())) +
+                  "): fluid must start on the fluid side of the walls";
         } else if (ps.kind[i] == ParticleKind::fluid && tank &&
                    (x.x() < -dx || x.x() > length + dx)) {
             std::ostringstream s;

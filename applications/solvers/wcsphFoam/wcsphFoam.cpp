@@ -7,6 +7,7 @@
 /// of the case, and exchanges halo and migrating particles with its neighbours
 /// (src/parallel). The log is printed by processor 0.
 
+#include "ForceFunctions.hpp"
 #include "SolverOutput.hpp"
 #include "SolverSettings.hpp"
 #include "StartState.hpp"
@@ -178,10 +179,19 @@ int solve(const Args& args, const Parallel* par) {
         }
     }
 
+    // controlDict's forces functions on the wall patches of constant/particleProperties.
+    solver::ForceFunctions forces(
+        controlDict,
+        solver::readWallPatches(
+            io::Dictionary::read(caseFile(casePath, "constant/particleProperties"))),
+        casePath, runTime, !par || par->rank == 0);
+    forces.printSetup(std::cout);
+
     solvers::WcsphScheme scheme(settings.scheme, ps, &open, exchange.get());
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     output.startLoop();
+    bool justWrote = true; // the start state is a time folder
     while (runTime.running()) {
         if (!par) {
             runTime.readIfModified(); // runTimeModifiable yes: controlDict edits apply
@@ -197,6 +207,10 @@ int solve(const Args& args, const Parallel* par) {
         }
         const Scalar dt = runTime.adjustDeltaT(
             output.failSafe([&] { return scheme.stableDeltaT(runTime.value()); }));
+        if (!forces.empty()) {
+            forces.sample(runTime, scheme, justWrote);
+        }
+        justWrote = false;
         scheme.step(dt);
         runTime.advance(dt);
         output.stepDone(dt, scheme);
@@ -204,6 +218,7 @@ int solve(const Args& args, const Parallel* par) {
             // A written state must never hold a fluid particle behind a wall: check once more.
             output.failSafe([&] { scheme.checkWalls(runTime.value()); });
             output.writeTime(dt);
+            justWrote = true;
             if (par) {
                 // A time counts as written once every processor holds it.
                 par->comm.barrier();

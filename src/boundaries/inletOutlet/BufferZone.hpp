@@ -14,6 +14,7 @@ struct BufferZone {
     Scalar depth = 0;  ///< imposed depth (inflow) or initial level (outflow) [m]
     Scalar velocity = 0; ///< imposed horizontal velocity [m/s]
     int layers = 4;
+    Scalar bedY = 0; ///< the bed level under the buffer [m] (a basin's bed may differ per end)
 };
 
 struct OpenBoundaryParams {
@@ -23,7 +24,6 @@ struct OpenBoundaryParams {
     Scalar rho0 = 1000;
     Scalar c0 = 10;
     Scalar g = 9.81; ///< |g|, gravity along -y
-    Scalar bedY = 0; ///< bed level [m]
 
     sph::EosParams eos() const { return {rho0, c0}; }
 };

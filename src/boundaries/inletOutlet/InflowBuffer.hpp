@@ -21,7 +21,7 @@ public:
         : BufferRegion(p, p.inflow, ParticleKind::inlet) {}
 
     /// Velocity, density and pressure of the inlet particles.
-    void impose(ParticleSet& ps) const { imposeHydrostatic(ps, p_.bedY + zone_.depth, false); }
+    void impose(ParticleSet& ps) const { imposeHydrostatic(ps, zone_.bedY + zone_.depth, false); }
     /// Inlet particle i past xEnd: it turns fluid and a new inlet particle refills its row.
     /// Returns whether it did.
     bool release(ParticleSet& ps, std::size_t i, BufferCounters& c);

@@ -8,7 +8,7 @@ OutflowBuffer::OutflowBuffer(const OpenBoundaryParams& p)
     : BufferRegion(p, p.outflow, ParticleKind::outlet) {}
 
 Scalar OutflowBuffer::level(const ParticleSet& ps) const {
-    Scalar eta = p_.bedY + zone_.depth;
+    Scalar eta = zone_.bedY + zone_.depth;
     if (zone_.active) {
         Scalar top = -1e300;
         for (std::size_t i = 0; i < ps.size(); ++i) {

@@ -104,6 +104,44 @@ public:
         shiftDiv_(div, n);
     }
 
+    void wallForces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                    const std::vector<std::uint32_t>& walls, const std::vector<int>& patchOfWall,
+                    std::vector<PatchForce>& out) const override {
+        const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+        const Scalar s2 = K_.support2();
+        for (std::size_t w = 0; w < walls.size(); ++w) {
+            const int patch = patchOfWall[w];
+            if (patch < 0) {
+                continue;
+            }
+            const std::uint32_t k = walls[w];
+            const Vector2 xk(a.x[k], a.y[k]);
+            const Vector2 uk(a.ux[k], a.uy[k]);
+            Vector2 fp = Vector2::Zero(), fv = Vector2::Zero();
+            sph::forEachCandidate<double, false>(
+                cells, xk, xk.x(), xk.y(), pos, s2,
+                [&](std::uint32_t j, double, double, double, kernels::simd::AllLanes) {
+                    if (kind[j] != ParticleKind::fluid) {
+                        return;
+                    }
+                    // r_j - r_k: grad_j W_jk = rJK F; the force on fluid j from ghost k is
+                    // -V_j V_k (p_j + p_k) grad_j W + V_j V_k visc pi_jk grad_j W.
+                    const Vector2 r(a.x[j] - xk.x(), a.y[j] - xk.y());
+                    const Scalar r2 = r.squaredNorm();
+                    if (!(r2 < s2)) {
+                        return;
+                    }
+                    const Scalar VV = a.vol[j] * a.vol[k] * K_.F(r2);
+                    const Vector2 u(a.ux[j] - uk.x(), a.uy[j] - uk.y());
+                    const Scalar pi = u.dot(r) / (r2 + fc_.eta2);
+                    fp += (a.p[j] + a.p[k]) * VV * r;           // minus the force on j
+                    fv -= fc_.viscCoeff * pi * VV * r;
+                });
+            out[static_cast<std::size_t>(patch)].pressure += fp;
+            out[static_cast<std::size_t>(patch)].viscous += fv;
+        }
+    }
+
     Scalar support() const override { return K_.support(); }
     Scalar support2() const override { return K_.support2(); }
 

@@ -17,6 +17,13 @@
 
 namespace wcsph::solvers {
 
+/// The force the fluid exerts on the ghosts of one wall patch, per metre of width [N/m]:
+/// minus the pair forces of the momentum equation that those ghosts exert on the fluid.
+struct PatchForce {
+    Vector2 pressure = Vector2::Zero();
+    Vector2 viscous = Vector2::Zero(); ///< the artificial-viscosity part
+};
+
 class PairLoops {
 public:
     virtual ~PairLoops() = default;
@@ -32,6 +39,15 @@ public:
     virtual void shifts(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                         Scalar maxSpeed, std::vector<Vector2>& shift,
                         std::vector<Scalar>& divergence) const = 0;
+    /// out[p] += the force on patch p from the fluid particles (kind fluid) near the wall
+    /// particles walls[w] with patchOfWall[w] = p >= 0 (-1: not asked for), from the packed
+    /// state 'a' of the last force evaluation:
+    ///   F_k = SUM_j V_j V_k [(p_j + p_k) - alpha h c0 rho0 pi_jk] grad_j W_jk
+    /// (the reaction of the momentum equation's pair terms; doc/forces.md). In double.
+    virtual void wallForces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                            const std::vector<std::uint32_t>& walls,
+                            const std::vector<int>& patchOfWall,
+                            std::vector<PatchForce>& out) const = 0;
     /// The kernel's support radius [m] and its square (with the kernel's widening).
     virtual Scalar support() const = 0;
     virtual Scalar support2() const = 0;

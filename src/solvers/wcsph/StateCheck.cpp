@@ -86,6 +86,16 @@ Scalar StateCheck::checkWalls(const ParticleSet& ps, const CellList& cells, Scal
                 if (ps.kind[j] != ParticleKind::wall) {
                     return;
                 }
+                // Only a ghost whose wall point the particle faces: next to the crest of a
+                // block the nearest ghost may belong to the other face (the top), whose plane
+                // the particle beside the block is below without being behind any wall.
+                const Vector2 node = ps.mirror[j];
+                const Vector2 surf = 0.5 * (ps.position[j] + node);
+                const Vector2 nrm = (node - ps.position[j]).normalized();
+                const Vector2 rel = xi - surf;
+                if (std::abs(rel.x() * nrm.y() - rel.y() * nrm.x()) > 0.75 * p_.dx) {
+                    return;
+                }
                 const Scalar r2 = (xi - ps.position[j]).squaredNorm();
                 if (r2 < best) {
                     best = r2;

@@ -24,7 +24,9 @@ public:
     void checkState(const ParticleSet& ps, Scalar time) const;
     /// A fluid particle is across a wall when it lies more than half a spacing behind the
     /// wall surface of its nearest ghost particle (surface point halfway to the mirror node,
-    /// normal towards the node). Touching the wall is not crossing it: in a violent impact a
+    /// normal towards the node) among the ghosts whose surface point lies within 0.75 spacing
+    /// of the particle's foot on that surface (it faces them: beside a block, the ghosts of
+    /// the top face do not count). Touching the wall is not crossing it: in a violent impact a
     /// fluid particle can graze the surface (seen: 0.02 dx below it) and be pushed back.
     /// 'cells' must describe the current order of 'ps'.
     /// Returns the smallest distance of a fluid particle to the wall surface of its

@@ -57,6 +57,34 @@ Scalar WcsphScheme::haloWidth(const SchemeParams& p) {
 }
 
 
+std::vector<PatchForce> WcsphScheme::wallForces(const std::function<int(Label)>& patchOf,
+                                                int nPatches) {
+    if (!evaluated_) {
+        throw Error("WcsphScheme::wallForces: call stableDeltaT() first");
+    }
+    std::vector<int> patchOfWall(wallIndex_.size());
+    for (std::size_t w = 0; w < wallIndex_.size(); ++w) {
+        patchOfWall[w] = patchOf(ps_.id[wallIndex_[w]]);
+    }
+    std::vector<PatchForce> out(static_cast<std::size_t>(nPatches));
+    loops_->wallForces(pairs_, cells_, forceKind_.empty() ? ps_.kind.data() : forceKind_.data(),
+                       wallIndex_, patchOfWall, out);
+    if (exchange_) {
+        // Each fluid particle is owned by one processor (halo copies count as walls).
+        std::vector<double> v;
+        for (const PatchForce& f : out) {
+            v.insert(v.end(), {f.pressure.x(), f.pressure.y(), f.viscous.x(), f.viscous.y()});
+        }
+        const ScopedTimer timer(timers_.exchange);
+        exchange_->sumAll(v.data(), static_cast<int>(v.size()));
+        for (std::size_t p = 0; p < out.size(); ++p) {
+            out[p].pressure = Vector2(v[4 * p], v[4 * p + 1]);
+            out[p].viscous = Vector2(v[4 * p + 2], v[4 * p + 3]);
+        }
+    }
+    return out;
+}
+
 void WcsphScheme::reduceTotals() {
     if (!exchange_) {
         return;

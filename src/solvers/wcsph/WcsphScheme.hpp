@@ -28,6 +28,7 @@
 #include "sph/integration/TimeStepCriteria.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -36,6 +37,7 @@ namespace wcsph::solvers {
 
 using sph::StepInfo;
 class PairLoops;
+struct PatchForce;
 
 class WcsphScheme {
 public:
@@ -76,6 +78,10 @@ public:
     /// the ghosts they read, their mirror nodes' neighbours within 1.25 more; shifting
     /// chains three passes.
     static Scalar haloWidth(const SchemeParams& params);
+    /// The forces on the wall patches at the state of the last stableDeltaT() (call it
+    /// between stableDeltaT and step): patch p of a wall particle is patchOf(its id), -1 for
+    /// none; nPatches entries, summed over all processors (collective in parallel runs).
+    std::vector<PatchForce> wallForces(const std::function<int(Label)>& patchOf, int nPatches);
     /// Parallel runs: particle-steps, interactions and the closest wall distance summed or
     /// reduced over all processors (collective; call it on every processor, once, before the
     /// summary). Serial runs: nothing to do.

@@ -98,7 +98,8 @@ Dictionary boxDict(const generation::Box& b) {
 
 } // namespace
 
-std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& ps) {
+std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& ps,
+                                   const std::vector<generation::PatchRange>& patchRanges) {
     Dictionary d("constant/particleProperties");
     const bool channel = in.type == CaseType::channel;
     d.set("type", channel ? "channel" : "tank");
@@ -112,13 +113,17 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
         const auto& c = in.channel;
         d.set("length", len(c.length));
         d.set("jumpPosition", formatNumber(c.jumpPosition));
-        d.setDict("domain", boxDict(generation::channelDomain(c, in.channelHeight)));
+        d.setDict("domain", boxDict(generation::caseDomain(in)));
+        const bool basin = c.basin.active();
         Dictionary inflow;
         inflow.set("xStart", len(-c.inflowLayers * c.dx));
         inflow.set("xEnd", "0");
         inflow.set("depth", formatNumber(c.upstream.depth));
         inflow.set("velocity", formatNumber(c.upstream.velocity));
         inflow.set("layers", std::to_string(c.inflowLayers));
+        if (basin) {
+            inflow.set("bedY", len(generation::bedLevel(c.basin.bed, 0)));
+        }
         d.setDict("inflow", inflow);
         Dictionary outflow;
         outflow.set("xStart", len(c.length));
@@ -126,7 +131,23 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
         outflow.set("depth", formatNumber(c.downstream.depth));
         outflow.set("velocity", formatNumber(c.downstream.velocity));
         outflow.set("layers", std::to_string(c.outflowLayers));
+        if (basin) {
+            outflow.set("bedY", len(generation::bedLevel(c.basin.bed, c.length)));
+        }
         d.setDict("outflow", outflow);
+        if (c.basin.gate) {
+            const auto& gt = *c.basin.gate;
+            Dictionary gate;
+            gate.set("x", formatNumber(gt.x));
+            gate.set("opening", formatNumber(gt.opening));
+            gate.set("thickness", formatNumber(gt.thickness));
+            gate.set("lip", len(generation::bedExtreme(c.basin.bed, gt.x, gt.x + gt.thickness,
+                                                       false) +
+                                gt.opening));
+            gate.set("contraction", formatNumber(gt.contraction));
+            d.setDict("gate", gate);
+            d.setDict("jet", stateDict(c.jet));
+        }
         d.setDict("upstream", stateDict(c.upstream));
         d.setDict("downstream", stateDict(c.downstream));
         const ChannelHydraulics hy = channelHydraulics(in);
@@ -144,7 +165,42 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
             col.set("depth", formatNumber(t.column->depth));
             d.setDict("column", col);
         }
-        d.setDict("domain", boxDict(generation::tankDomain(t)));
+        d.setDict("domain", boxDict(generation::caseDomain(in)));
+    }
+    const generation::BasinSpec& basinSpec = channel ? in.channel.basin : in.tank.basin;
+    if (basinSpec.active()) {
+        // The bed as the solver and jumpSample see it: the polyline given (level beyond its
+        // ends), y = 0 when only blocks are given.
+        std::string bed = "(";
+        for (const Vector2& p : basinSpec.bed.empty()
+                                    ? std::vector<Vector2>{Vector2(0, 0), Vector2(1, 0)}
+                                    : basinSpec.bed) {
+            bed.append(bed.size() > 1 ? " " : "").append(lenVec(p));
+        }
+        d.set("bed", bed + ")");
+        Dictionary blocks;
+        for (const auto& b : basinSpec.blocks) {
+            std::string outline = "(";
+            for (const Vector2& p : b.outline) {
+                outline.append(outline.size() > 1 ? " " : "").append(lenVec(p));
+            }
+            blocks.set(b.name, outline + ")");
+        }
+        if (!basinSpec.blocks.empty()) {
+            d.setDict("blocks", blocks);
+        }
+    }
+    // The wall patches: the ghosts of each are the ids firstId .. firstId + count - 1.
+    {
+        const auto ranges = patchRanges.empty() ? generation::singlePatch(in, ps) : patchRanges;
+        Dictionary patches;
+        for (const auto& r : ranges) {
+            Dictionary one;
+            one.set("firstId", std::to_string(r.first));
+            one.set("count", std::to_string(r.count));
+            patches.setDict(r.name, one);
+        }
+        d.setDict("patches", patches);
     }
     Dictionary counts;
     for (ParticleKind k : {ParticleKind::wall, ParticleKind::inlet, ParticleKind::fluid,
@@ -176,7 +232,8 @@ std::string uniformTimeText(const GenerateInput& in) {
            "\n// ************************************************************************* //\n";
 }
 
-std::string summaryText(const GenerateInput& in, const ParticleSet& ps) {
+std::string summaryText(const GenerateInput& in, const ParticleSet& ps,
+                        const std::vector<generation::PatchRange>& patches) {
     std::ostringstream os;
     os << std::setprecision(6);
     const bool channel = in.type == CaseType::channel;
@@ -191,6 +248,16 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps) {
             os << " (from froude " << channelHydraulics(in).fr1 << ")";
         } else if (in.upstreamGiven == generation::UpstreamGiven::discharge) {
             os << " (from discharge " << c.upstream.depth * c.upstream.velocity << " m2/s)";
+        } else if (in.upstreamGiven == generation::UpstreamGiven::gate) {
+            os << " (discharge " << c.upstream.depth * c.upstream.velocity
+               << " m2/s from the energy equation through the gate)";
+        }
+        if (c.basin.gate) {
+            const auto& gt = *c.basin.gate;
+            os << "\n    gate       x " << gt.x << " m, opening " << gt.opening << " m, thickness "
+               << gt.thickness << " m; jet (Cc " << gt.contraction << ") depth " << c.jet.depth
+               << " m, velocity " << c.jet.velocity << " m/s, Fr "
+               << generation::froudeNumber(c.jet.velocity, c.jet.depth, -in.g.y());
         }
         os << "\n"
            << "    downstream depth " << c.downstream.depth << " m"
@@ -214,7 +281,15 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps) {
         os << "    " << std::left << std::setw(8) << kindName(k) << std::right << ps.count(k)
            << "\n";
     }
-    os << "    " << std::left << std::setw(8) << "total" << std::right << ps.size() << "\n\n";
+    os << "    " << std::left << std::setw(8) << "total" << std::right << ps.size() << "\n";
+    if (!patches.empty() && (patches.size() > 1 || generation::hasBasin(in))) {
+        os << "\nWall patches\n";
+        for (const auto& r : patches) {
+            os << "    " << std::left << std::setw(12) << r.name << std::right << r.count
+               << " ghosts\n";
+        }
+    }
+    os << "\n";
     os << "dx  = " << in.dx() << " m\n"
        << "h   = " << in.h() << " m (hByDx " << in.hByDx << ")\n"
        << "c0  = " << in.c0 << " m/s";
@@ -292,7 +367,7 @@ std::vector<std::string> laterTimes(const fs::path& caseDir) {
 }
 
 void writeCase(const fs::path& caseDir, const GenerateInput& in, const ParticleSet& ps,
-               bool overwrite, bool clean) {
+               bool overwrite, bool clean, const std::vector<generation::PatchRange>& patches) {
     const fs::path zero = caseDir / "0";
     if (fs::exists(zero) && !overwrite) {
         throw Error("time folder '" + caseFile(caseDir, "0").string() +
@@ -341,7 +416,7 @@ void writeCase(const fs::path& caseDir, const GenerateInput& in, const ParticleS
         tf.commit();
     }
     const fs::path props = caseFile(caseDir, "constant/particleProperties");
-    io::writeFileAtomic(props, particlePropertiesText(in, ps));
+    io::writeFileAtomic(props, particlePropertiesText(in, ps, patches));
     // Self-check: what the solver will read must parse.
     (void)Dictionary::read(props).get<Scalar>("c0");
 }

@@ -22,6 +22,7 @@ using generation::CaseType;
 using generation::ChannelHydraulics;
 using generation::channelHydraulics;
 using generation::generate;
+using generation::generatePatches;
 
 /// Everything jumpGenerate needs, validated: the geometry (generation/CaseGeometry) and how
 /// to write it (controlDict writeFormat, writePrecision; the initial deltaT).
@@ -42,11 +43,14 @@ GenerateInput parseInput(const io::Dictionary& generateDict, const io::Dictionar
 GenerateInput readInput(const std::filesystem::path& casePath);
 
 /// Text of constant/particleProperties (FoamFile header, generated-file comment, entries).
-std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& ps);
+/// patches: the ghost id ranges (empty: every wall particle in one patch, singlePatch).
+std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& ps,
+                                   const std::vector<generation::PatchRange>& patches = {});
 /// Text of 0/uniform/time.
 std::string uniformTimeText(const GenerateInput& in);
 /// The OpenFOAM-like summary printed by the tool (without the final 'End').
-std::string summaryText(const GenerateInput& in, const ParticleSet& ps);
+std::string summaryText(const GenerateInput& in, const ParticleSet& ps,
+                        const std::vector<generation::PatchRange>& patches = {});
 
 /// Write 0/particles and 0/uniform/time (atomically, through io::TimeFolder) and
 /// constant/particleProperties (atomically). Throws wcsph::Error if 0/ exists and
@@ -55,7 +59,8 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps);
 /// with a non-finite value (nothing is written). Reads particleProperties back as a
 /// self-check.
 void writeCase(const std::filesystem::path& caseDir, const GenerateInput& in,
-               const ParticleSet& ps, bool overwrite, bool clean = false);
+               const ParticleSet& ps, bool overwrite, bool clean = false,
+               const std::vector<generation::PatchRange>& patches = {});
 
 /// Throws wcsph::Error naming the first particle with a non-finite (or non-positive
 /// density or mass) value: the last guard before anything is written.

@@ -25,10 +25,11 @@ int main(int argc, char** argv) {
         const auto casePath = args.casePath();
         std::cout << "Reading system/jumpGenerateDict and constant/physicalProperties\n\n";
         const jumpGenerate::GenerateInput in = jumpGenerate::readInput(casePath);
-        const ParticleSet ps = jumpGenerate::generate(in);
-        std::cout << jumpGenerate::summaryText(in, ps);
+        const generation::GeneratedParticles gen = jumpGenerate::generatePatches(in);
+        const ParticleSet& ps = gen.particles;
+        std::cout << jumpGenerate::summaryText(in, ps, gen.patches);
         jumpGenerate::writeCase(casePath, in, ps, args.found("-overwrite"),
-                                 args.found("-clean"));
+                                 args.found("-clean"), gen.patches);
         std::cout << "\nWrote 0/particles ("
                   << (in.format == io::WriteFormat::binary ? "binary" : "ascii")
                   << "), 0/uniform/time and constant/particleProperties\n\nEnd\n";
