@@ -5,8 +5,12 @@
 #include "generation/SolidGeometry.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
 
+#include "core/Error.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace wcsph::generation {
 
@@ -379,6 +383,56 @@ void checkTankBasin(const Dictionary& d, const TankSpec& t) {
         }
     }
     checkBlocks(d, basin, L, std::max(3 * hMax, t.wallHeight), dx, t.nWallLayers);
+}
+
+std::unique_ptr<SolidGeometry> readSolids(const Dictionary& props) {
+    if (!props.isDict("solids")) {
+        return nullptr;
+    }
+    const Dictionary& d = props.subDict("solids");
+    auto g = std::make_unique<SolidGeometry>();
+    for (const std::string& name : d.keys()) {
+        const Dictionary& sd = d.subDict(name);
+        SolidPolygon p;
+        p.patch = g->addPatch(sd.get<std::string>("patch"));
+        p.points = sd.get<std::vector<Vector2>>("points");
+        for (const int v : sd.get<std::vector<int>>("dry")) {
+            p.edgeDry.push_back(v != 0);
+        }
+        if (p.edgeDry.size() != p.points.size()) {
+            throw sd.error("dry", "one flag per edge: " + std::to_string(p.points.size()) +
+                                      " expected");
+        }
+        try {
+            g->addSolid(p, name);
+        } catch (const Error& e) {
+            throw sd.error("points", e.what());
+        }
+    }
+    g->finalise();
+    return g;
+}
+
+Dictionary solidsDict(const SolidGeometry& g) {
+    Dictionary d;
+    int k = 0;
+    for (const SolidPolygon& p : g.solids()) {
+        Dictionary one;
+        one.set("patch", g.patchNames()[static_cast<std::size_t>(p.patch)]);
+        std::ostringstream pts, dry;
+        pts << std::setprecision(15) << '(';
+        dry << '(';
+        for (std::size_t i = 0; i < p.points.size(); ++i) {
+            pts << (i ? " " : "") << '(' << p.points[i].x() << ' ' << p.points[i].y() << ')';
+            dry << (i ? " " : "") << (p.edgeDry[i] ? 1 : 0);
+        }
+        pts << ')';
+        dry << ')';
+        one.set("points", pts.str());
+        one.set("dry", dry.str());
+        d.setDict("solid" + std::to_string(k++), one);
+    }
+    return d;
 }
 
 } // namespace wcsph::generation

@@ -180,6 +180,7 @@ void SolidGeometry::addSolid(SolidPolygon poly, const std::string& what) {
         throw Error(what + ": unknown patch index");
     }
     solids_.push_back(std::move(poly));
+    extent_ = extent(solids_);
 }
 
 bool SolidGeometry::insideSolid(std::size_t s, const Vector2& x) const {
@@ -187,7 +188,7 @@ bool SolidGeometry::insideSolid(std::size_t s, const Vector2& x) const {
     if (!crossingInside(pts, x)) {
         return false;
     }
-    return boundaryDistance(pts, x) > 1e-10 * extent(solids_);
+    return boundaryDistance(pts, x) > 1e-10 * extent_;
 }
 
 bool SolidGeometry::inside(const Vector2& x) const {
@@ -201,7 +202,8 @@ bool SolidGeometry::inside(const Vector2& x) const {
 
 void SolidGeometry::finalise() {
     segments_.clear();
-    const Scalar tol = 1e-10 * extent(solids_);
+    extent_ = extent(solids_);
+    const Scalar tol = 1e-10 * extent_;
     for (std::size_t s = 0; s < solids_.size(); ++s) {
         const auto& P = solids_[s];
         const std::size_t n = P.points.size();
@@ -279,13 +281,18 @@ NearestWall SolidGeometry::nearest(const Vector2& x) const {
         bool end = false;
         const Vector2 q = nearestOnSegment(w.a, w.b, x, end);
         const Scalar dist = (x - q).norm();
-        // Ties (the bisector behind a concave corner, both ends of two segments at a vertex):
-        // the first segment wins, so the result does not depend on round-off order.
+        // Ties (the bisector inside a corner, both ends of two segments at a vertex): the
+        // first segment wins, so the result does not depend on round-off order.
         if (dist < best.distance - 1e-12 * std::max<Scalar>(dist, 1e-300)) {
             best = NearestWall{q, dist, w.patch, end};
         }
     }
     return best;
+}
+
+Scalar SolidGeometry::signedDistance(const Vector2& x) const {
+    const NearestWall w = nearest(x);
+    return inside(x) ? -w.distance : w.distance;
 }
 
 } // namespace wcsph::generation

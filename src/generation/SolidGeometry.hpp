@@ -76,8 +76,11 @@ public:
     bool insideSolid(std::size_t s, const Vector2& x) const;
     /// The nearest point of the wetted boundary.
     NearestWall nearest(const Vector2& x) const;
+    /// The distance to the wetted boundary, negative inside a solid.
+    Scalar signedDistance(const Vector2& x) const;
 
 private:
+    Scalar extent_ = 1; ///< the bounding box's largest side: the scale of the tolerances
     std::vector<std::string> patches_;
     std::vector<SolidPolygon> solids_;
     std::vector<WallSegment> segments_;

@@ -86,4 +86,14 @@ std::size_t countBelowBed(const ParticleSet& ps, Scalar bedY) {
     return n;
 }
 
+std::size_t countBehindWalls(const ParticleSet& ps, const Floor& floor) {
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        if (ps.kind[j] == ParticleKind::fluid && floor.behind(ps.position[j])) {
+            ++n;
+        }
+    }
+    return n;
+}
+
 } // namespace wcsph::sampling

@@ -4,6 +4,7 @@
 /// bed pressure, particles below the bed. Walls are never counted.
 
 #include "core/Types.hpp"
+#include "sampling/Floor.hpp"
 #include "particles/ParticleSet.hpp"
 
 namespace wcsph::sampling {
@@ -39,5 +40,7 @@ Scalar bedPressure(const ParticleSet& ps, Scalar rho0, Scalar g, Scalar rowWidth
 
 /// Fluid particles (kind fluid) below the bed level: particles that crossed the wall.
 std::size_t countBelowBed(const ParticleSet& ps, Scalar bedY);
+/// Fluid particles (kind fluid) below the bed or inside a solid of the floor.
+std::size_t countBehindWalls(const ParticleSet& ps, const Floor& floor);
 
 } // namespace wcsph::sampling

@@ -115,7 +115,8 @@ std::vector<Scalar> surfaceDepths(const ParticleSet& ps, const std::vector<Scala
     for (std::size_t p = 0; p < xs.size(); ++p) {
         const Scalar x = xs[p];
         local.clear();
-        Scalar top = params.bedY;
+        const Scalar bedY = params.floor.at(x);
+        Scalar top = bedY;
         bins.near(x, [&](std::size_t j) {
             if (std::abs(ps.position[j].x() - x) < K.support()) {
                 local.push_back({j, ps.position[j].x()});
@@ -139,16 +140,16 @@ std::vector<Scalar> surfaceDepths(const ParticleSet& ps, const std::vector<Scala
             continue;
         }
         top = std::min(top, params.yMax);
-        const int nSamples = static_cast<int>((top - params.bedY) / dy) + 2;
-        Scalar prevY = params.bedY, prevPhi = 0;
+        const int nSamples = static_cast<int>((top - bedY) / dy) + 2;
+        Scalar prevY = bedY, prevPhi = 0;
         bool found = false;
         for (int s = 0; s < nSamples; ++s) {
-            const Scalar y = params.bedY + s * dy;
-            const Scalar f = phiAt(ps, local, K, x, y, params.bedY);
+            const Scalar y = bedY + s * dy;
+            const Scalar f = phiAt(ps, local, K, x, y, bedY);
             if (f < params.level) {
                 if (s > 0) {
                     const Scalar t = (prevPhi - params.level) / (prevPhi - f);
-                    depth[p] = prevY + t * (y - prevY) - params.bedY;
+                    depth[p] = prevY + t * (y - prevY) - bedY;
                 }
                 found = true; // s == 0: dry at the bed
                 break;
@@ -157,7 +158,7 @@ std::vector<Scalar> surfaceDepths(const ParticleSet& ps, const std::vector<Scala
             prevPhi = f;
         }
         if (!found) {
-            depth[p] = top - params.bedY;
+            depth[p] = top - bedY;
         }
     }
     return depth;

@@ -16,6 +16,7 @@
 
 #include "core/Types.hpp"
 #include "particles/ParticleSet.hpp"
+#include "sampling/Floor.hpp"
 
 #include <limits>
 #include <vector>
@@ -25,7 +26,7 @@ namespace wcsph::sampling {
 struct SurfaceParams {
     Scalar dx = 0.001;     ///< particle spacing [m]
     Scalar hByDx = 4.0 / 3.0; ///< smoothing length of the measuring kernel (Gaussian)
-    Scalar bedY = 0;       ///< bed level [m]
+    Floor floor;           ///< the bed and the solids on it: depths are measured from it
     Scalar yMax = 1;       ///< top of the scan [m]
     Scalar level = 0.5;    ///< phi level of the surface
     /// Vertical walls that mirror the fluid (NaN: none), e.g. 0 and L for a tank.
@@ -33,7 +34,8 @@ struct SurfaceParams {
     Scalar wallRight = std::numeric_limits<Scalar>::quiet_NaN();
 };
 
-/// Depth above the bed at each probe x (0 where phi < level at the bed: dry).
+/// Depth above the floor at each probe x (0 where phi < level at the floor: dry); the fluid
+/// is mirrored across the level floor(x) of each probe.
 std::vector<Scalar> surfaceDepths(const ParticleSet& ps, const std::vector<Scalar>& xs,
                                   const SurfaceParams& params);
 

@@ -47,11 +47,23 @@ long probeBin(const std::vector<Scalar>& xs, Scalar x) {
     return static_cast<long>(k);
 }
 
+namespace {
+/// The floor under each probe (the depths of 'surface' are measured from it).
+std::vector<Scalar> floorLevels(const DepthProfile& surface, const Floor& floor) {
+    std::vector<Scalar> base(surface.size());
+    for (std::size_t k = 0; k < surface.size(); ++k) {
+        base[k] = floor.at(surface.x[k]);
+    }
+    return base;
+}
+} // namespace
+
 BinnedSums surfaceVelocitySums(const ParticleSet& ps, const DepthProfile& surface, Scalar layer,
-                               Scalar bedY) {
+                               const Floor& floor) {
     BinnedSums b(surface.size());
+    const std::vector<Scalar> base = floorLevels(surface, floor);
     forEachFluid(ps, surface, [&](std::size_t j, std::size_t bin, Scalar eta) {
-        if (ps.position[j].y() >= bedY + eta - layer) {
+        if (ps.position[j].y() >= base[bin] + eta - layer) {
             b.sum[bin] += ps.velocity[j].x();
             b.count[bin] += 1;
         }
@@ -60,10 +72,11 @@ BinnedSums surfaceVelocitySums(const ParticleSet& ps, const DepthProfile& surfac
 }
 
 BinnedSums pressureDeviationSums(const ParticleSet& ps, const DepthProfile& surface,
-                                 Scalar rho0, Scalar g, Scalar pRef, Scalar bedY) {
+                                 Scalar rho0, Scalar g, Scalar pRef, const Floor& floor) {
     BinnedSums b(surface.size());
+    const std::vector<Scalar> base = floorLevels(surface, floor);
     forEachFluid(ps, surface, [&](std::size_t j, std::size_t bin, Scalar eta) {
-        const Scalar pHydro = rho0 * g * (bedY + eta - ps.position[j].y());
+        const Scalar pHydro = rho0 * g * (base[bin] + eta - ps.position[j].y());
         const Scalar d = (ps.p[j] - pHydro) / pRef;
         b.sum[bin] += d * d;
         b.count[bin] += 1;

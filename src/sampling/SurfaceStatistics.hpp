@@ -11,6 +11,7 @@
 /// sample. Definitions in doc/jumpSample.md.
 
 #include "core/Types.hpp"
+#include "sampling/Floor.hpp"
 #include "particles/ParticleSet.hpp"
 #include "sampling/DepthProfile.hpp"
 
@@ -33,15 +34,15 @@ struct BinnedSums {
 /// there are fewer than two probes.
 long probeBin(const std::vector<Scalar>& xs, Scalar x);
 
-/// Top-layer x-velocity: for each fluid particle with y >= bedY + eta(x) - layer, where eta
+/// Top-layer x-velocity: for each fluid particle with y >= floor(x) + eta(x) - layer, where eta
 /// is the surface depth interpolated at the particle's x, add u_x to its probe bin.
 BinnedSums surfaceVelocitySums(const ParticleSet& ps, const DepthProfile& surface, Scalar layer,
-                               Scalar bedY);
+                               const Floor& floor);
 
 /// Pressure deviation from hydrostatic: for each fluid particle add
-/// ((p - rho0 g (bedY + eta(x) - y)) / pRef)^2 to its probe bin (eta interpolated at x).
+/// ((p - rho0 g (floor(x) + eta(x) - y)) / pRef)^2 to its probe bin (eta interpolated at x).
 BinnedSums pressureDeviationSums(const ParticleSet& ps, const DepthProfile& surface,
-                                 Scalar rho0, Scalar g, Scalar pRef, Scalar bedY);
+                                 Scalar rho0, Scalar g, Scalar pRef, const Floor& floor);
 
 /// Pooled moving average: at each probe, the sum of the sums over the bins within width/2
 /// divided by the sum of their counts (NaN where that count is 0). width <= 0: each bin alone.

@@ -4,6 +4,8 @@
 /// pressure rho0 g H, a flat surface at H.
 
 #include "core/Types.hpp"
+
+#include <limits>
 #include "particles/ParticleSet.hpp"
 #include "sampling/FreeSurface.hpp"
 
@@ -24,9 +26,13 @@ struct TankParams {
 
 struct TankMeasures {
     Scalar rmsVelocity = 0;      ///< RMS |U| of the fluid particles [m/s]
-    Scalar bedPressure = 0;      ///< lowest-row p + rho0 g y, see bedPressure() [Pa]
+    Scalar bedPressure = 0;      ///< lowest-row p + rho0 g y, see bedPressure() [Pa]; with a
+                                 ///< floor: rho0 g H times the mean ratio of the near-floor
+                                 ///< particles' floor pressure to the still water's
+    /// As bedPressure over the near-floor particles on sloped floor only (NaN: none) [Pa].
+    Scalar slopePressure = std::numeric_limits<Scalar>::quiet_NaN();
     Scalar maxSurfaceError = 0;  ///< max |h(x) - H| over the probes [m]
-    Scalar meanDepth = 0;        ///< mean h(x) over the probes [m]
+    Scalar meanDepth = 0;        ///< mean h(x) over the probes [m] (with a floor: the level)
 };
 
 /// The surface probes actually used (margin applied).

@@ -108,6 +108,16 @@ WallDistance closestFluidToWall(const ParticleSet& ps, Scalar radius) {
         std::size_t kBest = 0;
         bool any = false;
         grid.near(xi, [&](std::size_t j) {
+            // The solver's rule (StateCheck::checkWalls): only ghosts whose wall point the
+            // particle faces, within 0.75 dx (radius / 4 = dx) of its foot on that wall.
+            const Vector2 node = ps.mirror[j];
+            if ((node - ps.position[j]).squaredNorm() > 0) {
+                const Vector2 n = (node - ps.position[j]).normalized();
+                const Vector2 rel = xi - 0.5 * (ps.position[j] + node);
+                if (std::abs(rel.x() * n.y() - rel.y() * n.x()) > 0.1875 * radius) {
+                    return;
+                }
+            }
             const Scalar d2 = (xi - ps.position[j]).squaredNorm();
             if (d2 < best) {
                 best = d2;

@@ -2,7 +2,7 @@
 # where slabs may be cut).
 add_library(wcsph_solverSettings STATIC SolverSettings.cpp StartState.cpp)
 target_include_directories(wcsph_solverSettings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wcsph_solverSettings PUBLIC wcsph_solvers wcsph_fields wcsph_case
+target_link_libraries(wcsph_solverSettings PUBLIC wcsph_solvers wcsph_generation wcsph_fields wcsph_case
                                                   wcsph_dictionary wcsph_core)
 
 add_executable(wcsphFoam wcsphFoam.cpp SolverOutput.cpp ForceFunctions.cpp)

@@ -1,5 +1,7 @@
 #include "SolverSettings.hpp"
 
+#include "generation/BasinInput.hpp"
+
 #include "core/Args.hpp"
 #include "core/Limits.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
@@ -249,6 +251,10 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
             const bool lo = std::abs(p.lo.x()) > big || std::abs(p.lo.y()) > big;
             throw domain.error(lo ? "min" : "max", box.str());
         }
+    }
+    // A basin's solids: the wall check measures the exact distance to them.
+    if (std::shared_ptr<const generation::SolidGeometry> solids = generation::readSolids(particles)) {
+        p.wallDistance = [solids](const Vector2& x) { return solids->signedDistance(x); };
     }
     // A step 1e-6 of the acoustic step is a collapse, not a slow run.
     p.minDeltaT = 1e-6 * p.cfl * p.h / p.eos.c0;

@@ -10,6 +10,8 @@
 #include "sph/physics/FluidPair.hpp"
 #include "sph/physics/ShiftingPair.hpp"
 
+#include <functional>
+
 namespace wcsph::solvers {
 
 struct SchemeParams {
@@ -45,6 +47,10 @@ struct SchemeParams {
     bool singlePairs = true;
     /// sphSchemes shifting: particle shifting after the corrector (off by default).
     sph::ShiftingParams shifting;
+    /// The exact signed distance to the walls (negative inside a solid) of a basin's
+    /// geometry (constant/particleProperties solids); empty: the wall check measures
+    /// against the ghosts' own wall points (StateCheck.hpp).
+    std::function<Scalar(const Vector2&)> wallDistance;
 };
 
 /// Wall-clock seconds spent in each part of the step.

@@ -68,6 +68,35 @@ void StateCheck::checkState(const ParticleSet& ps, Scalar time) const {
 
 Scalar StateCheck::checkWalls(const ParticleSet& ps, const CellList& cells, Scalar time) const {
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
+    if (p_.wallDistance) {
+        // The basin's own geometry: exact near corners and thin structures, where a ghost's
+        // wall point says little about which side of the solid a particle is on.
+        std::ptrdiff_t bad = n;
+        Scalar closest = std::numeric_limits<Scalar>::infinity();
+        const Scalar reach = std::sqrt(p_.support2);
+#pragma omp parallel for schedule(static) reduction(min : bad, closest) if (n > 2048)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if (ps.kind[i] != ParticleKind::fluid) {
+                continue;
+            }
+            const Scalar d = p_.wallDistance(ps.position[i]);
+            if (d < reach) {
+                closest = std::min(closest, d / p_.dx);
+            }
+            if (d < -0.5 * p_.dx) {
+                bad = std::min(bad, i);
+            }
+        }
+        if (bad < n) {
+            std::ostringstream s;
+            s.precision(8);
+            s << "at t = " << time << ": fluid particle crossed a wall ("
+              << p_.wallDistance(ps.position[bad]) / p_.dx << " dx inside a solid): "
+              << describe(ps, static_cast<std::size_t>(bad));
+            throw DivergenceError(s.str());
+        }
+        return closest;
+    }
     const sph::PointPositions pos{ps.position.data()};
     std::ptrdiff_t bad = n;
     Scalar closest = std::numeric_limits<Scalar>::infinity();

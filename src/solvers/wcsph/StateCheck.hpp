@@ -7,6 +7,8 @@
 #include "particles/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <functional>
+
 namespace wcsph::solvers {
 
 struct StateCheckParams {
@@ -15,6 +17,8 @@ struct StateCheckParams {
     Scalar densityBand = 0.2; ///< |rho/rho0 - 1| above this fails (fluid)
     Scalar dx = 0.001;    ///< particle spacing [m]
     Scalar support2 = 0;  ///< kernel support^2: the wall search radius [m2]
+    /// Exact signed wall distance (SchemeParams::wallDistance); empty: the ghosts' rule.
+    std::function<Scalar(const Vector2&)> wallDistance;
 };
 
 class StateCheck {
@@ -29,6 +33,8 @@ public:
     /// the top face do not count). Touching the wall is not crossing it: in a violent impact a
     /// fluid particle can graze the surface (seen: 0.02 dx below it) and be pushed back.
     /// 'cells' must describe the current order of 'ps'.
+    /// With an exact wall geometry (wallDistance), the particle is across when it lies more
+    /// than half a spacing inside a solid, and its distance is the exact one.
     /// Returns the smallest distance of a fluid particle to the wall surface of its
     /// nearest ghost, in dx (the first row of a hydrostatic start is at 0.5 dx; negative:
     /// behind the surface), or +infinity when no fluid particle is near a wall.

@@ -25,7 +25,7 @@ WcsphScheme::WcsphScheme(const SchemeParams& p, ParticleSet& ps,
       loops_(makePairLoops(p)),
       cells_(p.lo, p.hi, loops_->support() + p.skin * p.h, cellColumns), integrator_(p.eos),
       precision_(p.singleFields), criteria_{p.h, p.eos.c0, p.cfl, p.skin, p.minDeltaT},
-      check_({p.lo, p.hi, p.eos.rho0, p.densityBand, p.dx, loops_->support2()}) {
+      check_({p.lo, p.hi, p.eos.rho0, p.densityBand, p.dx, loops_->support2(), p.wallDistance}) {
     pairs_.single = p.singlePairs;
     pairs_.rhoRef = p.eos.rho0;
 }

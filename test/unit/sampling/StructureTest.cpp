@@ -217,14 +217,14 @@ TEST(Structure, hydrostaticLatticeHasNoPressureNoiseAndAPerturbedOneItsRms) {
     exact.h.assign(exact.size(), d);
     const Scalar pRef = 1000 * g * h1;
     const XRange all{0, 0.4};
-    EXPECT_LT(pooledRms(pressureDeviationSums(ps, exact, 1000, g, pRef, 0), exact.x, all), 1e-12);
+    EXPECT_LT(pooledRms(pressureDeviationSums(ps, exact, 1000, g, pRef, Floor{}), exact.x, all), 1e-12);
     // The measured surface is within 0.02 dx of d: the noise stays below 0.01 rho0 g h1.
     SurfaceParams sp;
     sp.dx = dx;
     DepthProfile measured;
     measured.x = exact.x;
     measured.h = surfaceDepths(ps, measured.x, sp);
-    EXPECT_LT(pooledRms(pressureDeviationSums(ps, measured, 1000, g, pRef, 0), measured.x, all),
+    EXPECT_LT(pooledRms(pressureDeviationSums(ps, measured, 1000, g, pRef, Floor{}), measured.x, all),
               0.01);
     // +-0.05 rho0 g h1 on alternate fluid particles: RMS 0.05.
     ParticleSet noisy = ps;
@@ -235,8 +235,8 @@ TEST(Structure, hydrostaticLatticeHasNoPressureNoiseAndAPerturbedOneItsRms) {
             sign = -sign;
         }
     }
-    const BinnedSums b0 = pressureDeviationSums(ps, exact, 1000, g, pRef, 0);
-    const BinnedSums b1 = pressureDeviationSums(noisy, exact, 1000, g, pRef, 0);
+    const BinnedSums b0 = pressureDeviationSums(ps, exact, 1000, g, pRef, Floor{});
+    const BinnedSums b1 = pressureDeviationSums(noisy, exact, 1000, g, pRef, Floor{});
     EXPECT_NEAR(pooledRms(b1, exact.x, all), 0.05, 1e-9);
     EXPECT_NEAR(pooledRms(b1, exact.x, {0.1, 0.2}), 0.05, 0.003); // a sub-range
     // The window mean of the per-time RMS: (0 + 0.05) / 2.
@@ -256,11 +256,11 @@ TEST(Structure, topLayerVelocityAndPooling) {
     DepthProfile surface;
     surface.x = probePositions(0.021, 0.179, dx); // one lattice column per bin
     surface.h.assign(surface.size(), d);
-    const BinnedSums top = surfaceVelocitySums(ps, surface, 2 * dx, 0);
+    const BinnedSums top = surfaceVelocitySums(ps, surface, 2 * dx, Floor{});
     for (Scalar u : pooledMean(top, surface.x, 2 * dx)) {
         EXPECT_NEAR(u, -0.1, 1e-12);
     }
-    const BinnedSums deeper = surfaceVelocitySums(ps, surface, 4 * dx, 0);
+    const BinnedSums deeper = surfaceVelocitySums(ps, surface, 4 * dx, Floor{});
     EXPECT_NEAR(pooledMean(deeper, surface.x, 0)[10], 0.2, 1e-12); // (2 (-0.1) + 2 (0.5))/4
     // Pooling weighs bins by their counts, and an empty bin reads NaN.
     BinnedSums b(3);

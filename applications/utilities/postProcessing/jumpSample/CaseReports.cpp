@@ -142,6 +142,22 @@ void tankReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     r.note("  i.e. the hydrostatic pressure extrapolated from that row to the bed");
     r.value("bed pressure last", last.bedPressure, "Pa", "rho0 g H = " + number(pRef) + " Pa");
     r.value("bed pressure worst", pWorst, "Pa", "largest |p/(rho0 g H) - 1| in the window");
+    const bool floor = !s.surface.floor.bed.empty() || !s.surface.floor.solids.empty();
+    Scalar slopeWorst = nan, slopeErr = -1;
+    if (floor) {
+        r.note("  with a bed or blocks: each particle within dx of the floor extrapolates");
+        r.note("  p + rho0 g (y - floor) against rho0 g (H - floor), H the level; x rho0 g H");
+        for (std::size_t i : window) {
+            const Scalar sp = samples[i].tank.slopePressure;
+            const Scalar e = std::abs(sp / pRef - 1);
+            if (std::isfinite(sp) && !(e <= slopeErr)) {
+                slopeErr = e;
+                slopeWorst = sp;
+            }
+        }
+        r.value("slope pressure worst", slopeWorst, "Pa",
+                "the particles over sloped bed only (n/a: no slope)");
+    }
     r.section("Free surface");
     r.value("mean depth last", last.meanDepth, "m",
             "probes x = " + number(probes.front()) + " .. " + number(probes.back()) + " m");
@@ -152,6 +168,19 @@ void tankReport(const SampleSettings& s, const std::vector<Sampled>& samples,
             number(rms / c) + " vs 0.01");
     r.check("bed pressure within 2% of rho0 g H", pErr <= 0.02 && std::isfinite(pWorst),
             compare(pWorst, pRef, "Pa"));
+    if (floor) {
+        std::size_t behind = 0;
+        for (const Sampled& a : samples) {
+            behind = std::max(behind, a.belowBed);
+        }
+        if (std::isfinite(slopeWorst)) {
+            r.check("pressure along the slope within 2% of hydrostatic", slopeErr <= 0.02,
+                    compare(slopeWorst, pRef, "Pa"));
+        }
+        r.check("no fluid particle behind a wall", behind == 0,
+                std::to_string(behind) + " at the worst write (below the bed or inside a "
+                                         "block)");
+    }
     r.check("free surface within dx of H", hErr < s.dx,
             "max |h - H| " + number(hErr) + " m vs dx " + number(s.dx) + " m");
 }

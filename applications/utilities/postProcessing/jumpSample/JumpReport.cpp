@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 namespace wcsph::jumpSample {
 
@@ -41,6 +43,65 @@ WallMinimum closestToWall(const std::vector<Sampled>& samples) {
         }
     }
     return m;
+}
+
+/// The window mean of the raw depth profiles.
+sampling::DepthProfile meanProfile(const std::vector<Sampled>& samples,
+                                   const std::vector<std::size_t>& window) {
+    sampling::DepthProfile m = samples[window.front()].profile;
+    std::fill(m.h.begin(), m.h.end(), 0.0);
+    for (std::size_t i : window) {
+        for (std::size_t k = 0; k < m.h.size(); ++k) {
+            m.h[k] += samples[i].profile.h[k] / static_cast<Scalar>(window.size());
+        }
+    }
+    return m;
+}
+
+/// Mean (and minimum) of a profile over [from, to]; NaN when no probe lies there.
+Scalar profileMean(const sampling::DepthProfile& p, Scalar from, Scalar to, bool minimum = false) {
+    Scalar sum = 0, lo = std::numeric_limits<Scalar>::infinity();
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        if (p.x[k] >= from && p.x[k] <= to) {
+            sum += p.h[k];
+            lo = std::min(lo, p.h[k]);
+            ++n;
+        }
+    }
+    if (n == 0) {
+        return nan;
+    }
+    return minimum ? lo : sum / static_cast<Scalar>(n);
+}
+
+/// The window mean of total_x of a forces function over [t0, t1] (every start folder's
+/// postProcessing/<name>/<start>/force.dat), and the number of rows used.
+std::pair<Scalar, std::size_t> meanForce(const fs::path& caseDir, const std::string& name,
+                                         Scalar t0, Scalar t1) {
+    Scalar sum = 0;
+    std::size_t n = 0;
+    const fs::path dir = caseDir / "postProcessing" / name;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+        return {nan, 0};
+    }
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        std::ifstream in(e.path() / "force.dat");
+        std::string line;
+        while (std::getline(in, line)) {
+            if (line.empty() || line[0] == '#') {
+                continue;
+            }
+            std::istringstream ls(line);
+            Scalar t = 0, fx = 0;
+            if ((ls >> t >> fx) && t >= t0 - 1e-9 && t <= t1 + 1e-9 && std::isfinite(fx)) {
+                sum += fx;
+                ++n;
+            }
+        }
+    }
+    return {n ? sum / static_cast<Scalar>(n) : nan, n};
 }
 
 } // namespace
@@ -176,23 +237,115 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     }
     r.value("back through the inlet", backflow, "",
             "backflow counter at t = " + samples.back().name);
-    r.value("below the bed (max)", static_cast<Scalar>(belowBed), "", "fluid with y < 0");
+    r.value("behind a wall (max)", static_cast<Scalar>(belowBed), "",
+            "fluid below the bed or inside a block or the gate, at any write");
     r.value("unaccounted", unaccounted, "",
             "N(0) + created - removed - backflow - N(t), non-wall particles");
 
+    // ---- a basin (issue 12): the structures' force, the gate's jet ----
+    const BasinSettings& bs = s.basin;
+    const bool sill = bs.active && !bs.gate;
+    const Scalar t0 = samples[window.front()].t, t1 = samples[window.back()].t;
+    Scalar fMeasured = nan, fBalance = nan, hc = nan, qEnergy = nan;
+    std::string forceNames;
+    if (bs.active) {
+        r.section("Basin");
+        const sampling::DepthProfile mean = meanProfile(samples, window);
+        if (bs.gate) {
+            const Scalar h0 = profileMean(mean, bs.reservoir.from, bs.reservoir.to);
+            r.value("reservoir depth h0 measured", h0, "m",
+                    "window mean over " + rangeText(bs.reservoir) + "; imposed " +
+                        number(bs.h0) + " m");
+            // The vena contracta: the shallowest mean depth between the gate and the toe.
+            const Scalar toeEnd = std::isfinite(jr.toeMean) ? jr.toeMean : jp.length;
+            hc = profileMean(mean, bs.gateEnd, std::max(bs.gateEnd, toeEnd - 2 * jp.h1), true);
+            r.value("contracted depth measured", hc, "m",
+                    "smallest window-mean depth from the gate to 2 h1 before the toe");
+            r.value("Cc a", bs.contraction * bs.opening, "m",
+                    "Cc = " + number(bs.contraction) + ", opening a = " + number(bs.opening) +
+                        " m (sharp-edged gate, free flow)");
+            const Scalar q = jr.qOut;
+            const Scalar E0 = h0 + q * q / (2 * jp.g * h0 * h0);
+            qEnergy = hc * std::sqrt(2 * jp.g * std::max<Scalar>(0, E0 - hc));
+            r.value("q by the energy equation", qEnergy, "m2/s",
+                    "hc sqrt(2 g (E0 - hc)), E0 = h0 + q^2/(2 g h0^2) = " + number(E0) + " m");
+        }
+        // The momentum balance from the toe (h1) to the tailwater (h2 measured), per metre:
+        // F = rho g (h1^2 - h2^2) / 2 + rho q (U1 - U2), with q the imposed discharge.
+        const Scalar U1m = q1 / jr.h1, U2m = q1 / jr.h2;
+        fBalance = s.rho0 * jp.g * 0.5 * (jr.h1 * jr.h1 - jr.h2 * jr.h2) +
+                   s.rho0 * q1 * (U1m - U2m);
+        if (sill) {
+            r.value("apron end", bs.apronEnd, "m", "upstream face of block " + bs.firstBlock);
+            r.value("momentum balance F", fBalance, "N/m",
+                    "rho g (h1^2 - h2^2)/2 + rho q (U1 - U2), measured h1 and h2, q = h1 U1");
+        }
+        for (const auto& f : bs.forces) {
+            const auto [fx, rows] = meanForce(caseDir, f.name, t0, t1);
+            std::string patches;
+            for (const auto& p : f.patches) {
+                patches.append(patches.empty() ? "" : " ").append(p);
+            }
+            r.value("force " + f.name + " x", fx, "N/m",
+                    "(" + patches + "), window mean of " + std::to_string(rows) +
+                        " rows of postProcessing/" + f.name);
+            const bool onBlocks = std::find(f.patches.begin(), f.patches.end(), "bed") ==
+                                      f.patches.end() &&
+                                  std::find(f.patches.begin(), f.patches.end(), "gate") ==
+                                      f.patches.end();
+            if (sill && onBlocks && rows > 0) {
+                fMeasured = std::isfinite(fMeasured) ? fMeasured + fx : fx;
+                forceNames.append(forceNames.empty() ? "" : " + ").append(f.name);
+            }
+        }
+        if (sill) {
+            r.value("force / momentum balance", fMeasured / fBalance, "",
+                    forceNames.empty() ? "no forces function on the blocks in controlDict"
+                                       : forceNames);
+        }
+    }
+
     // ---- targets (issue 4) ----
-    r.check("downstream depth within 3% of Belanger h2", within(jr.h2, jp.h2, 0.03),
-            compare(jr.h2, jp.h2, "m"));
-    r.check("upstream depth within 3% of h1", within(jr.h1, jp.h1, 0.03),
-            compare(jr.h1, jp.h1, "m"));
+    if (sill) {
+        r.check("force on the blocks within 5% of the momentum balance",
+                within(fMeasured, fBalance, 0.05),
+                forceNames.empty() ? "no forces function on the blocks in system/controlDict"
+                                   : compare(fMeasured, fBalance, "N/m"));
+    } else {
+        r.check(bs.gate ? "downstream depth within 3% of Belanger h2 of the jet"
+                        : "downstream depth within 3% of Belanger h2",
+                within(jr.h2, jp.h2, 0.03), compare(jr.h2, jp.h2, "m"));
+    }
+    if (bs.gate) {
+        r.check("contracted depth within 5% of Cc a",
+                within(hc, bs.contraction * bs.opening, 0.05),
+                compare(hc, bs.contraction * bs.opening, "m"));
+        r.check("discharge within 3% of the energy equation", within(jr.qOut, qEnergy, 0.03),
+                compare(jr.qOut, qEnergy, "m2/s"));
+    } else {
+        r.check("upstream depth within 3% of h1", within(jr.h1, jp.h1, 0.03),
+                compare(jr.h1, jp.h1, "m"));
+    }
     const bool toeEverywhere = jr.toeFound == jr.samples && jr.samples > 0;
-    const bool middle = toeEverywhere && jr.toeMean >= 0.25 * jp.length &&
-                        jr.toeMean <= 0.75 * jp.length;
-    r.check("toe inside the middle half of the flume", middle,
-            "toe " + number(jr.toeMean) + " m in [" + number(0.25 * jp.length) + ", " +
-                number(0.75 * jp.length) + "] m" +
-                (toeEverywhere ? "" : "; no toe at " +
-                                          std::to_string(jr.samples - jr.toeFound) + " times"));
+    if (sill) {
+        const bool onApron = toeEverywhere && jr.toeMean > 0 && jr.toeMean < bs.apronEnd;
+        r.check("toe on the apron, upstream of " + bs.firstBlock, onApron,
+                "toe " + number(jr.toeMean) + " m in (0, " + number(bs.apronEnd) + ") m" +
+                    (toeEverywhere ? "" : "; no toe at " +
+                                              std::to_string(jr.samples - jr.toeFound) +
+                                              " times"));
+    } else {
+        const Scalar lo = bs.gate ? bs.gateEnd : 0.25 * jp.length;
+        const bool middle = toeEverywhere && jr.toeMean >= lo && jr.toeMean <= 0.75 * jp.length;
+        r.check(bs.gate ? "toe downstream of the gate, in the first three quarters"
+                        : "toe inside the middle half of the flume",
+                middle,
+                "toe " + number(jr.toeMean) + " m in [" + number(lo) + ", " +
+                    number(0.75 * jp.length) + "] m" +
+                    (toeEverywhere ? "" : "; no toe at " +
+                                              std::to_string(jr.samples - jr.toeFound) +
+                                              " times"));
+    }
     const bool drift = toeEverywhere && jr.toeFit.valid() &&
                        std::abs(jr.toeFit.slope) < 0.01 * jp.U1;
     r.check("toe drift below 1% of U1", drift,
@@ -203,7 +356,7 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     const bool noneUnaccounted = !std::isfinite(unaccounted) || unaccounted == 0;
     const bool noneLost = belowBed == 0 && (!bLast || (backflow == 0 && noneUnaccounted));
     r.check("no particle lost (wall, inlet)", noneLost,
-            "backflow " + number(backflow) + ", below bed " + std::to_string(belowBed) +
+            "backflow " + number(backflow) + ", behind walls " + std::to_string(belowBed) +
                 ", unaccounted " + number(unaccounted) +
                 (bLast ? "" : " (no uniform/buffers: counters unknown)"));
     // ---- targets (issue 11), appended so that the lines above keep their order ----

@@ -211,7 +211,7 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
         a.profile.x = xs;
         a.profile.h = sampling::surfaceDepths(ps, xs, s.surface);
         a.probes = sampling::surfaceDepths(ps, s.sections, s.surface);
-        a.belowBed = sampling::countBelowBed(ps, s.surface.bedY);
+        a.belowBed = sampling::countBehindWalls(ps, s.surface.floor);
         a.nonWall = countNonWall(ps);
         if (s.type == ReportType::jump) {
             a.qIn = sampling::sectionDischarge(ps, s.inflowSection, s.sectionWidth);
@@ -222,9 +222,9 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
             a.wall = sampling::closestFluidToWall(ps, 4 * s.dx);
             if (std::binary_search(window.begin(), window.end(), i)) {
                 a.surfaceU = sampling::surfaceVelocitySums(ps, a.profile, s.jump.surfaceLayer,
-                                                           s.surface.bedY);
+                                                           s.surface.floor);
                 a.pressureDeviation = sampling::pressureDeviationSums(
-                    ps, a.profile, s.rho0, s.g, s.rho0 * s.g * s.jump.h1, s.surface.bedY);
+                    ps, a.profile, s.rho0, s.g, s.rho0 * s.g * s.jump.h1, s.surface.floor);
             }
         } else if (s.type == ReportType::tank) {
             a.tank = sampling::measureTank(ps, s.tank);

@@ -35,7 +35,7 @@ const char* reportName(ReportType t) {
 const std::vector<std::string>& topLevelKeys() {
     static const std::vector<std::string> keys = {
         "report", "sections", "averaging", "upstream", "downstream", "profile",
-        "discharge", "jump", "damBreak", "tank", "plots"};
+        "discharge", "jump", "damBreak", "tank", "plots", "reservoir"};
     return keys;
 }
 
@@ -133,7 +133,31 @@ sampling::XRange defaultDownstream(Scalar L, Scalar jumpPosition, Scalar h2) {
     return {std::min(std::max(0.75 * L, jumpPosition + 8 * h2), to - 0.1 * L), to};
 }
 
-SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
+sampling::Floor readFloor(const Dictionary& props, Scalar yMax) {
+    sampling::Floor f;
+    if (props.found("bed")) {
+        f.bed = props.get<std::vector<Vector2>>("bed");
+    }
+    if (props.isDict("blocks")) {
+        const Dictionary& b = props.subDict("blocks");
+        for (const std::string& name : b.keys()) {
+            f.solids.push_back(b.get<std::vector<Vector2>>(name));
+        }
+    }
+    if (props.isDict("gate")) {
+        // The plate from its lip up past the top of the grid.
+        const Dictionary& g = props.subDict("gate");
+        const Scalar x = g.get<Scalar>("x"), t = g.get<Scalar>("thickness");
+        const Scalar lip = g.get<Scalar>("lip");
+        const Scalar top = std::max(yMax, lip) + 1;
+        f.solids.push_back({Vector2(x, lip), Vector2(x + t, lip), Vector2(x + t, top),
+                            Vector2(x, top)});
+    }
+    return f;
+}
+
+SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props,
+                             const fs::path& controlDictFile) {
     SampleSettings s;
     dict.checkKeys(topLevelKeys());
 
@@ -218,7 +242,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         }
     }
     s.surface.dx = s.dx;
-    s.surface.bedY = 0;
+    s.surface.floor = readFloor(props, s.yMax);
     s.surface.yMax = s.yMax;
     s.surface.level = profile.getOrDefault<Scalar>("level", 0.5);
     if (s.caseType == "tank") {
@@ -292,14 +316,74 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
                    : sampling::belanger(j.h1, sampling::froude(j.U1, j.h1, s.g));
         j.length = s.length;
         j.smoothing = smoothing;
+        // A basin: blocks hold the jump; a gate issues the jet the jump starts from.
+        auto& b = s.basin;
+        b.active = props.isDict("blocks") || props.isDict("gate");
+        if (props.isDict("blocks")) {
+            const Dictionary& blocks = props.subDict("blocks");
+            for (const std::string& name : blocks.keys()) {
+                Scalar lo = 1e300;
+                for (const Vector2& p : blocks.get<std::vector<Vector2>>(name)) {
+                    lo = std::min(lo, p.x());
+                    b.lastBlockEnd = std::max(b.lastBlockEnd, p.x());
+                }
+                if (lo < b.apronEnd) {
+                    b.apronEnd = lo;
+                    b.firstBlock = name;
+                }
+            }
+        }
+        if (props.isDict("gate")) {
+            const Dictionary& g = props.subDict("gate");
+            b.gate = true;
+            b.gateX = g.get<Scalar>("x");
+            b.gateEnd = b.gateX + g.get<Scalar>("thickness");
+            b.opening = g.get<Scalar>("opening");
+            b.contraction = g.getOrDefault<Scalar>("contraction", 0.61);
+            b.h0 = j.h1;
+            b.U0 = j.U1;
+            // The jump starts from the jet: its state is the supercritical one.
+            const Dictionary& jet = props.subDict("jet");
+            j.h1 = jet.get<Scalar>("depth");
+            j.U1 = jet.get<Scalar>("velocity");
+            j.h2 = sampling::belanger(j.h1, sampling::froude(j.U1, j.h1, s.g));
+        }
+        if (fs::exists(controlDictFile)) {
+            const Dictionary control = Dictionary::read(controlDictFile);
+            if (control.isDict("functions")) {
+                const Dictionary& fns = control.subDict("functions");
+                for (const std::string& name : fns.keys()) {
+                    if (fns.isDict(name) &&
+                        fns.subDict(name).getOrDefault("type", "") == std::string("forces")) {
+                        b.forces.push_back(
+                            {name, fns.subDict(name).get<std::vector<std::string>>("patches")});
+                    }
+                }
+            }
+        }
         s.continuityDepth = props.getOrDefault<Scalar>("continuityDepth", 0);
         s.U2 = props.found("outflow") ? props.subDict("outflow").get<Scalar>("velocity") : 0;
         // Default ranges from the case (doc/jumpSample.md, "Defaults from the case"), so that
         // a jumpGenerateDict edit (h1, U1, L, dx, jumpPosition) needs no jumpSampleDict edit.
         const Scalar L = s.length;
         j.jumpPosition = props.getOrDefault<Scalar>("jumpPosition", 0.5 * L);
-        j.upstream = range(dict, "upstream", defaultUpstream(L, j.jumpPosition, j.h1), L);
-        j.downstream = range(dict, "downstream", defaultDownstream(L, j.jumpPosition, j.h2), L);
+        sampling::XRange upDefault = defaultUpstream(L, j.jumpPosition, j.h1);
+        if (b.gate) {
+            // The jet reach: from three openings past the gate to halfway to the initial toe;
+            // the reservoir: the middle of the reach upstream of the gate.
+            upDefault = {b.gateEnd + 3 * b.opening,
+                         std::max(b.gateEnd + 3 * b.opening + 2 * j.h1,
+                                  0.5 * (b.gateEnd + j.jumpPosition))};
+            b.reservoir = range(dict, "reservoir", {0.25 * b.gateX, 0.75 * b.gateX}, L);
+        }
+        j.upstream = range(dict, "upstream", upDefault, L);
+        sampling::XRange downDefault = defaultDownstream(L, j.jumpPosition, j.h2);
+        if (b.lastBlockEnd > 0) {
+            // The tailwater: clear of the last block's wake by 5 h2.
+            downDefault.from = std::min(std::max(downDefault.from, b.lastBlockEnd + 5 * j.h2),
+                                        downDefault.to - 0.05 * L);
+        }
+        j.downstream = range(dict, "downstream", downDefault, L);
 
         const Dictionary discharge = dict.subDictOrEmpty("discharge");
         discharge.checkKeys({"inflow", "outflow", "width"});
@@ -322,7 +406,8 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props) {
         const std::string jt = jd.getChoiceOrDefault("type", {"auto", "undular", "full"}, "auto");
         // Undular below Fr1 = 1.7 (the Chow/USBR classification, doc/physics notes 6.1).
         j.undular = jt == "undular" || (jt == "auto" && fr1 < 1.7);
-        j.toeSearchFrom = jd.getOrDefault<Scalar>("toeSearchFrom", 0);
+        j.toeSearchFrom = jd.getOrDefault<Scalar>(
+            "toeSearchFrom", s.basin.gate ? s.basin.gateEnd + 2 * s.basin.opening : 0.0);
         j.crestProminence =
             getPositiveOrDefault<Scalar>(jd, "crestProminence", 0.25 * std::abs(j.h2 - j.h1));
         // Levels of the downstream depth: above 1.5 h2 no mean surface reaches them.
@@ -395,7 +480,7 @@ SampleSettings readSettings(const fs::path& caseDir) {
     const fs::path dictFile = caseFile(caseDir, "system/jumpSampleDict");
     const Dictionary dict =
         fs::exists(dictFile) ? Dictionary::read(dictFile) : Dictionary(dictFile.string());
-    return parseSettings(dict, props);
+    return parseSettings(dict, props, caseFile(caseDir, "system/controlDict"));
 }
 
 } // namespace wcsph::jumpSample

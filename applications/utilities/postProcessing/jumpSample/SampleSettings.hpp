@@ -38,6 +38,25 @@ struct PlotSettings {
     int profiles = 3;               ///< surfaceProfile.png shows the last N surfaces
 };
 
+/// A stilling basin (particleProperties blocks or gate): what the jump report adds.
+struct BasinSettings {
+    bool active = false;
+    /// The apron ends at the first block's upstream end: the toe must stay upstream of it.
+    Scalar apronEnd = 1e300;
+    std::string firstBlock; ///< its name
+    Scalar lastBlockEnd = 0; ///< the downstream end of the last block
+    bool gate = false;
+    Scalar gateX = 0, gateEnd = 0, opening = 0, contraction = 0.61;
+    Scalar h0 = 0, U0 = 0;      ///< the reservoir's imposed depth and velocity (gate)
+    sampling::XRange reservoir; ///< where its depth is measured (gate)
+    /// controlDict's forces functions: their name (postProcessing/<name>) and patches.
+    struct Force {
+        std::string name;
+        std::vector<std::string> patches;
+    };
+    std::vector<Force> forces;
+};
+
 struct SampleSettings {
     ReportType type = ReportType::jump;
     std::string caseType; ///< particleProperties type: channel | tank
@@ -61,6 +80,8 @@ struct SampleSettings {
     Scalar continuityDepth = 0; ///< h1 U1 / U2 from particleProperties (0 when absent)
     Scalar U2 = 0;
 
+    BasinSettings basin;
+
     sampling::DamBreakParams damBreak;
     sampling::TankParams tank;
     PlotSettings plots;
@@ -74,11 +95,17 @@ sampling::XRange defaultUpstream(Scalar L, Scalar jumpPosition, Scalar h1);
 sampling::XRange defaultDownstream(Scalar L, Scalar jumpPosition, Scalar h2);
 
 /// Settings from the two parsed dictionaries (throws InputError naming file, line, key).
-SampleSettings parseSettings(const io::Dictionary& sampleDict, const io::Dictionary& properties);
+/// controlDictFile: its forces functions are the structures' forces of a basin (absent: none).
+SampleSettings parseSettings(const io::Dictionary& sampleDict, const io::Dictionary& properties,
+                             const std::filesystem::path& controlDictFile = {});
 
 /// Read <case>/system/jumpSampleDict (optional: defaults when absent) and
 /// <case>/constant/particleProperties (required), and parse them.
 SampleSettings readSettings(const std::filesystem::path& caseDir);
+
+/// The bed, blocks and gate of constant/particleProperties (jumpGenerate's basin), or the
+/// level bed at y = 0.
+sampling::Floor readFloor(const io::Dictionary& particleProperties, Scalar yMax);
 
 /// The keys jumpSampleDict accepts at the top level.
 const std::vector<std::string>& topLevelKeys();

@@ -2,6 +2,7 @@
 
 #include "core/Args.hpp"
 #include "core/Error.hpp"
+#include "generation/BasinInput.hpp"
 #include "generation/ChannelGeometry.hpp"
 #include "io/dictionary/DictionaryChecks.hpp"
 #include "io/case/Time.hpp"
@@ -189,6 +190,9 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
         if (!basinSpec.blocks.empty()) {
             d.setDict("blocks", blocks);
         }
+        // The solids themselves: the solver's wall check measures against them.
+        d.setDict("solids", generation::solidsDict(channel ? generation::channelSolids(in.channel)
+                                                           : generation::tankSolids(in.tank)));
     }
     // The wall patches: the ghosts of each are the ids firstId .. firstId + count - 1.
     {
