@@ -203,9 +203,20 @@ SolidGeometry channelSolids(const ChannelSpec& s) {
         const Scalar lip = bedExtreme(s.basin.bed, gt.x, gt.x + gt.thickness, false) + gt.opening;
         const int patch = g.addPatch("gate");
         // The top is no wall: the plate goes on above the grid.
-        g.addSolid(box(gt.x, gt.x + gt.thickness, lip, s.top + (nw + 2) * dx, patch,
-                       {false, false, true, false}),
-                   "gate");
+        const Scalar top = s.top + (nw + 2) * dx;
+        if (gt.lipWidth < gt.thickness) {
+            // Sharp upstream edge, the downstream underside bevelled at 45 degrees.
+            SolidPolygon p;
+            p.patch = patch;
+            const Scalar x1 = gt.x + gt.lipWidth, x2 = gt.x + gt.thickness;
+            p.points = {Vector2(gt.x, lip), Vector2(x1, lip), Vector2(x2, lip + (x2 - x1)),
+                        Vector2(x2, top), Vector2(gt.x, top)};
+            p.edgeDry = {false, false, false, true, false};
+            g.addSolid(p, "gate");
+        } else {
+            g.addSolid(box(gt.x, gt.x + gt.thickness, lip, top, patch, {false, false, true, false}),
+                       "gate");
+        }
     }
     g.finalise();
     return g;

@@ -240,7 +240,7 @@ BasinSpec readBasin(const Dictionary& d, bool allowGate, Scalar dx, int nw,
             throw d.error("gate", "expected a sub-dictionary { x ...; opening ...; }");
         }
         const Dictionary& g = d.subDict("gate");
-        g.checkKeys({"x", "opening", "thickness", "contraction"});
+        g.checkKeys({"x", "opening", "thickness", "contraction", "lipWidth"});
         GateSpec gate;
         gate.x = g.get<Scalar>("x");
         if (!std::isfinite(gate.x)) {
@@ -265,6 +265,14 @@ BasinSpec readBasin(const Dictionary& d, bool allowGate, Scalar dx, int nw,
                 "the gate is " + str(gate.thickness) + " m thick, less than two ghost layers (" +
                 str(2 * nw * dx) + " m): the reservoir's pressure reaches part of the "
                 "downstream fluid through it (doc/jumpGenerate.md, \"Thin structures\")");
+        }
+        if (g.found("lipWidth")) {
+            gate.lipWidth = g.get<Scalar>("lipWidth");
+            if (!(gate.lipWidth > 0 && gate.lipWidth < gate.thickness)) {
+                throw g.error("lipWidth", "the flat lip must be in (0, thickness = " +
+                                              str(gate.thickness) + "), found " +
+                                              str(gate.lipWidth));
+            }
         }
         gate.contraction = g.found("contraction") ? g.get<Scalar>("contraction") : 0.61;
         if (!(gate.contraction > 0.3 && gate.contraction <= 1)) {

@@ -36,6 +36,9 @@ struct GateSpec {
     Scalar x = 0;         ///< upstream face [m]
     Scalar opening = 0;   ///< height of the lip above the bed [m]
     Scalar thickness = 0; ///< [m]
+    /// The flat underside of the lip from x [m]; beyond it the downstream underside rises
+    /// at 45 degrees (a bevelled gate; >= thickness: a square lip, the default).
+    Scalar lipWidth = 1e300;
     /// Cc, the contraction coefficient the initial jet and the default discharge assume.
     Scalar contraction = 0.61;
 };

@@ -15,7 +15,7 @@ set_tests_properties(case.runFunctions case.froudeSweepSummary PROPERTIES LABELS
 
 if(TARGET jumpGenerate)
     foreach(case hydraulicJump/fullJump hydraulicJump/undularJump validation/hydrostaticTank
-                 validation/wetDamBreak)
+                 validation/wetDamBreak validation/slopingTank stillingBasin/endSill)
         get_filename_component(name ${case} NAME)
         add_test(NAME generate.${name}
                  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generateTutorial.sh
@@ -36,7 +36,8 @@ if(TARGET jumpGenerate)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generateCaseDicts.sh
                      $<TARGET_FILE:jumpGenerate> ${PROJECT_SOURCE_DIR})
     set_tests_properties(generate.caseDicts generate.fullJump generate.undularJump
-                         generate.hydrostaticTank generate.wetDamBreak generate.badDictionary
+                         generate.hydrostaticTank generate.wetDamBreak generate.slopingTank
+                         generate.endSill generate.badDictionary
                          generate.allrunTest.fullJump generate.allrunTest.wetDamBreak
                          PROPERTIES LABELS "case;generate" TIMEOUT 120)
 endif()
@@ -49,6 +50,12 @@ if(TARGET wcsphFoam AND TARGET jumpSample AND TARGET particlesToVTK)
     add_test(NAME tutorial.hydrostaticTank
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}
                      ${tutorials}/validation/hydrostaticTank ${apps} -check)
+    add_test(NAME tutorial.slopingTank
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}
+                     ${tutorials}/validation/slopingTank ${apps} -check)
+    add_test(NAME tutorial.endSill
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}
+                     ${tutorials}/stillingBasin/endSill ${apps})
     foreach(case hydraulicJump/fullJump hydraulicJump/undularJump validation/wetDamBreak)
         get_filename_component(name ${case} NAME)
         add_test(NAME tutorial.${name}
@@ -56,7 +63,8 @@ if(TARGET wcsphFoam AND TARGET jumpSample AND TARGET particlesToVTK)
                          ${tutorials}/${case} ${apps})
     endforeach()
     set_tests_properties(tutorial.hydrostaticTank tutorial.fullJump tutorial.undularJump
-                         tutorial.wetDamBreak PROPERTIES LABELS "case;tutorial" TIMEOUT 600)
+                         tutorial.wetDamBreak tutorial.slopingTank tutorial.endSill
+                         PROPERTIES LABELS "case;tutorial" TIMEOUT 600)
     # The Froude sweep: two coarse, short cases run side by side (Allrun -test).
     add_test(NAME tutorial.froudeSweep
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFroudeSweep.sh ${PROJECT_SOURCE_DIR}
@@ -99,6 +107,17 @@ if(TARGET jumpGenerate AND TARGET wcsphFoam AND TARGET jumpSample AND TARGET par
                      ${PROJECT_SOURCE_DIR})
     set_tests_properties(solver.kill solver.signals solver.restart solver.divergence
                          solver.determinism PROPERTIES LABELS "case;solver" TIMEOUT 600)
+    # The forces function object (issue 12): weight, restart without duplicate times, and
+    # the parallel sums where MPI was found.
+    set(forcesParallel "")
+    if(WCSPH_MPI AND TARGET decomposePar)
+        set(forcesParallel $<TARGET_FILE:decomposePar>)
+    endif()
+    add_test(NAME solver.forces
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solverForces.sh ${solverArgs}
+                     ${PROJECT_SOURCE_DIR} ${forcesParallel})
+    set_tests_properties(solver.forces PROPERTIES LABELS "case;solver" TIMEOUT 600
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     # wcsphFoam -parallel under mpirun against the serial run (only where MPI was found).
     if(WCSPH_MPI AND TARGET decomposePar AND TARGET reconstructPar)
         add_test(NAME solver.parallel

@@ -138,6 +138,19 @@ sampling::Floor readFloor(const Dictionary& props, Scalar yMax) {
     if (props.found("bed")) {
         f.bed = props.get<std::vector<Vector2>>("bed");
     }
+    if (props.isDict("solids")) {
+        // The blocks and the gate as jumpGenerate built them (a bevelled gate too); the bed
+        // and a tank's side walls are not on the floor.
+        const Dictionary& d = props.subDict("solids");
+        for (const std::string& name : d.keys()) {
+            const Dictionary& one = d.subDict(name);
+            const std::string patch = one.get<std::string>("patch");
+            if (patch != "bed" && patch != "leftWall" && patch != "rightWall") {
+                f.solids.push_back(one.get<std::vector<Vector2>>("points"));
+            }
+        }
+        return f;
+    }
     if (props.isDict("blocks")) {
         const Dictionary& b = props.subDict("blocks");
         for (const std::string& name : b.keys()) {

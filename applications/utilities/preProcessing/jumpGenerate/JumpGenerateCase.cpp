@@ -310,7 +310,12 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps,
            << "Belanger depth   h2 = h1/2 (sqrt(1 + 8 Fr1^2) - 1) = " << hy.belangerDepth
            << " m\n"
            << "Continuity depth h1 U1 / U2 = " << hy.continuityDepth << " m\n";
-        if (hy.relativeDifference > 0.02) {
+        const bool held = !in.channel.basin.blocks.empty();
+        if (held) {
+            // A basin's blocks hold a jump whose tailwater differs from the conjugate depth.
+            os << "Tailwater / Belanger depth = " << in.channel.downstream.depth / hy.belangerDepth
+               << " (the blocks must hold the jump: its force closes the momentum balance)\n";
+        } else if (hy.relativeDifference > 0.02) {
             warnings.push_back("Belanger depth " + io::showValue(hy.belangerDepth) +
                                " m and continuity depth " + io::showValue(hy.continuityDepth) +
                                " m differ by " + io::showValue(100 * hy.relativeDifference) +
