@@ -15,7 +15,8 @@ set_tests_properties(case.runFunctions case.froudeSweepSummary PROPERTIES LABELS
 
 if(TARGET jumpGenerate)
     foreach(case hydraulicJump/fullJump hydraulicJump/undularJump validation/hydrostaticTank
-                 validation/wetDamBreak validation/slopingTank stillingBasin/endSill)
+                 validation/wetDamBreak validation/slopingTank stillingBasin/endSill
+                 stillingBasin/sluiceGate)
         get_filename_component(name ${case} NAME)
         add_test(NAME generate.${name}
                  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generateTutorial.sh
@@ -37,7 +38,7 @@ if(TARGET jumpGenerate)
                      $<TARGET_FILE:jumpGenerate> ${PROJECT_SOURCE_DIR})
     set_tests_properties(generate.caseDicts generate.fullJump generate.undularJump
                          generate.hydrostaticTank generate.wetDamBreak generate.slopingTank
-                         generate.endSill generate.badDictionary
+                         generate.endSill generate.sluiceGate generate.badDictionary
                          generate.allrunTest.fullJump generate.allrunTest.wetDamBreak
                          PROPERTIES LABELS "case;generate" TIMEOUT 120)
 endif()
@@ -53,9 +54,11 @@ if(TARGET wcsphFoam AND TARGET jumpSample AND TARGET particlesToVTK)
     add_test(NAME tutorial.slopingTank
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}
                      ${tutorials}/validation/slopingTank ${apps} -check)
-    add_test(NAME tutorial.endSill
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}
-                     ${tutorials}/stillingBasin/endSill ${apps})
+    foreach(case endSill sluiceGate)
+        add_test(NAME tutorial.${case}
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}
+                         ${tutorials}/stillingBasin/${case} ${apps})
+    endforeach()
     foreach(case hydraulicJump/fullJump hydraulicJump/undularJump validation/wetDamBreak)
         get_filename_component(name ${case} NAME)
         add_test(NAME tutorial.${name}
@@ -64,6 +67,7 @@ if(TARGET wcsphFoam AND TARGET jumpSample AND TARGET particlesToVTK)
     endforeach()
     set_tests_properties(tutorial.hydrostaticTank tutorial.fullJump tutorial.undularJump
                          tutorial.wetDamBreak tutorial.slopingTank tutorial.endSill
+                         tutorial.sluiceGate
                          PROPERTIES LABELS "case;tutorial" TIMEOUT 600)
     # The Froude sweep: two coarse, short cases run side by side (Allrun -test).
     add_test(NAME tutorial.froudeSweep

@@ -16,6 +16,7 @@ setEntry "$c/system/jumpGenerateDict" dx 0.005
 setEntry "$c/system/controlDict" endTime 0.1
 setEntry "$c/system/controlDict" writeInterval 0.05
 setEntry "$c/system/controlDict" startFrom latestTime
+sed -i '/^functions/,/^}/d' "$c/system/controlDict" # the tutorial's own, replaced
 cat >> "$c/system/controlDict" <<'EOF'
 functions
 {

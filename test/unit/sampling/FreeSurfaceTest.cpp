@@ -97,3 +97,42 @@ TEST(FreeSurface, sideWallsMirrorTheFluid) {
         EXPECT_NEAR(closed[i], H, 0.02 * dx) << "x = " << xs[i];
     }
 }
+
+// A basin's floor (issue 12): depths are measured from the top of a block standing on the
+// bed, and fluid inside the block or under a sloped bed counts as behind a wall.
+TEST(FreeSurface, depthsAreMeasuredFromTheFloor) {
+    const Scalar dx = 0.001, H = 0.03;
+    Floor floor;
+    floor.solids.push_back({Vector2(0.05, 0), Vector2(0.07, 0), Vector2(0.07, 0.01),
+                            Vector2(0.05, 0.01)});
+    EXPECT_DOUBLE_EQ(floor.at(0.06), 0.01);
+    EXPECT_DOUBLE_EQ(floor.at(0.04), 0.0);
+    EXPECT_TRUE(floor.behind(Vector2(0.06, 0.005)));
+    EXPECT_FALSE(floor.behind(Vector2(0.06, 0.011)));
+    EXPECT_FALSE(floor.behind(Vector2(0.04, 0.005)));
+    // Water to the level H everywhere outside the block.
+    ParticleSet ps = test::latticeColumn(0, 0.12, dx, H);
+    std::vector<std::uint8_t> remove(ps.size(), 0);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        remove[i] = ps.kind[i] == ParticleKind::fluid && floor.behind(ps.position[i]);
+    }
+    ps.removeIf(remove);
+    SurfaceParams p = params(dx);
+    p.floor = floor;
+    const std::vector<Scalar> d = surfaceDepths(ps, {0.03, 0.06, 0.09}, p);
+    EXPECT_NEAR(d[0], H, 0.05 * dx);
+    EXPECT_NEAR(d[1], H - 0.01, 0.05 * dx); // from the block's top
+    EXPECT_NEAR(d[2], H, 0.05 * dx);
+    // A floating solid (a gate's plate) is no floor, but fluid inside it is behind a wall.
+    Floor gate;
+    gate.solids.push_back({Vector2(0.05, 0.02), Vector2(0.06, 0.02), Vector2(0.06, 0.1),
+                           Vector2(0.05, 0.1)});
+    EXPECT_DOUBLE_EQ(gate.at(0.055), 0.0);
+    EXPECT_TRUE(gate.behind(Vector2(0.055, 0.05)));
+    // A bed polyline: the level under it and a point below it.
+    Floor slope;
+    slope.bed = {Vector2(0, 0), Vector2(0.1, 0.05)};
+    EXPECT_DOUBLE_EQ(slope.at(0.05), 0.025);
+    EXPECT_TRUE(slope.behind(Vector2(0.05, 0.02)));
+    EXPECT_FALSE(slope.behind(Vector2(0.05, 0.03)));
+}

@@ -28,6 +28,29 @@ using sampling::Report;
 
 namespace {
 
+/// The smallest exact distance of a fluid particle to a basin's walls within 'radius'
+/// (negative: inside a solid), as the solver's wall check measures it.
+sampling::WallDistance closestToSolids(const ParticleSet& ps, const generation::SolidGeometry& g,
+                                       Scalar radius) {
+    sampling::WallDistance out;
+    out.distance = std::numeric_limits<Scalar>::infinity();
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != ParticleKind::fluid) {
+            continue;
+        }
+        const Scalar d = g.signedDistance(ps.position[i]);
+        if (d < radius && d < out.distance) {
+            out.distance = d;
+            out.particle = i;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+namespace {
+
 std::string fmt(Scalar v, int digits = 8) {
     std::ostringstream os;
     os << std::setprecision(digits) << v;
@@ -219,7 +242,8 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
             a.qUpstream = sampling::rangeDischarge(ps, up.from, up.to);
             a.qOut = sampling::sectionDischarge(ps, s.outflowSection, s.sectionWidth);
             // The solver's wall-check radius: its kernel support 3 h = 4 dx.
-            a.wall = sampling::closestFluidToWall(ps, 4 * s.dx);
+            a.wall = s.solids ? closestToSolids(ps, *s.solids, 4 * s.dx)
+                              : sampling::closestFluidToWall(ps, 4 * s.dx);
             if (std::binary_search(window.begin(), window.end(), i)) {
                 a.surfaceU = sampling::surfaceVelocitySums(ps, a.profile, s.jump.surfaceLayer,
                                                            s.surface.floor);

@@ -1,5 +1,7 @@
 #include "SampleSettings.hpp"
 
+#include "generation/BasinInput.hpp"
+
 #include "core/Limits.hpp"
 
 #include "core/Args.hpp"
@@ -256,6 +258,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props,
     }
     s.surface.dx = s.dx;
     s.surface.floor = readFloor(props, s.yMax);
+    s.solids = generation::readSolids(props);
     s.surface.yMax = s.yMax;
     s.surface.level = profile.getOrDefault<Scalar>("level", 0.5);
     if (s.caseType == "tank") {

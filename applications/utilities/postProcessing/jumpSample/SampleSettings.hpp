@@ -11,7 +11,10 @@
 #include "sampling/JumpAnalysis.hpp"
 #include "sampling/TankAnalysis.hpp"
 
+#include "generation/SolidGeometry.hpp"
+
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -81,6 +84,9 @@ struct SampleSettings {
     Scalar U2 = 0;
 
     BasinSettings basin;
+    /// A basin's solids (constant/particleProperties 'solids'): the exact distance of the
+    /// fluid to the walls, as the solver's wall check measures it; null: the ghosts' rule.
+    std::shared_ptr<const generation::SolidGeometry> solids;
 
     sampling::DamBreakParams damBreak;
     sampling::TankParams tank;

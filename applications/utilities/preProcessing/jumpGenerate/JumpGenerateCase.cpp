@@ -311,10 +311,18 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps,
            << " m\n"
            << "Continuity depth h1 U1 / U2 = " << hy.continuityDepth << " m\n";
         const bool held = !in.channel.basin.blocks.empty();
+        const bool gateTailwater = in.channel.basin.gate && in.downstreamDepthGiven;
         if (held) {
             // A basin's blocks hold a jump whose tailwater differs from the conjugate depth.
             os << "Tailwater / Belanger depth = " << in.channel.downstream.depth / hy.belangerDepth
                << " (the blocks must hold the jump: its force closes the momentum balance)\n";
+        } else if (gateTailwater) {
+            // A tailwater chosen below the jet's conjugate keeps the jump off the gate.
+            os << "Tailwater / Belanger depth of the jet = "
+               << in.channel.downstream.depth / hy.belangerDepth
+               << (in.channel.downstream.depth < hy.belangerDepth
+                       ? " (below 1: the jump is pushed downstream, the gate flows free)\n"
+                       : " (above 1: the jump is pushed towards the gate, which may drown)\n");
         } else if (hy.relativeDifference > 0.02) {
             warnings.push_back("Belanger depth " + io::showValue(hy.belangerDepth) +
                                " m and continuity depth " + io::showValue(hy.continuityDepth) +
