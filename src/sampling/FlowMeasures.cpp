@@ -96,4 +96,24 @@ std::size_t countBehindWalls(const ParticleSet& ps, const Floor& floor) {
     return n;
 }
 
+ReachSection reachSection(const ParticleSet& ps, Scalar from, Scalar to) {
+    ReachSection r;
+    if (!(to > from)) {
+        return r;
+    }
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+        const Scalar x = ps.position[j].x();
+        if (ps.kind[j] == ParticleKind::fluid && x >= from && x < to) {
+            const Scalar V = ps.mass[j] / ps.rho[j];
+            r.volumeDepth += V;
+            r.pressureForce += ps.p[j] * V;
+            r.momentumFlux += ps.mass[j] * ps.velocity[j].x() * ps.velocity[j].x();
+        }
+    }
+    r.volumeDepth /= (to - from);
+    r.pressureForce /= (to - from);
+    r.momentumFlux /= (to - from);
+    return r;
+}
+
 } // namespace wcsph::sampling

@@ -27,6 +27,16 @@ Scalar rangeDischarge(const ParticleSet& ps, Scalar from, Scalar to);
 /// Volume per unit width [m2] of the non-wall particles with from <= x < to.
 Scalar bandVolume(const ParticleSet& ps, Scalar from, Scalar to);
 
+/// The section of a reach from the particles themselves (fluid particles with from <= x <
+/// to): the volume depth SUM V_j / (to - from) [m] and the pressure force SUM p_j V_j /
+/// (to - from) [N/m], the integral of p over the depth, per metre of width.
+struct ReachSection {
+    Scalar volumeDepth = 0;
+    Scalar pressureForce = 0;
+    Scalar momentumFlux = 0; ///< SUM m_j u_j^2 / (to - from): the integral of rho u^2 [N/m]
+};
+ReachSection reachSection(const ParticleSet& ps, Scalar from, Scalar to);
+
 /// Root mean square of |U| over the fluid particles [m/s] (0 when there are none).
 Scalar rmsVelocity(const ParticleSet& ps);
 

@@ -6,6 +6,7 @@
 #include "SampleSettings.hpp"
 
 #include "sampling/DepthProfile.hpp"
+#include "sampling/FlowMeasures.hpp"
 #include "sampling/Report.hpp"
 #include "sampling/SurfaceStatistics.hpp"
 #include "sampling/TankAnalysis.hpp"
@@ -33,6 +34,9 @@ struct Sampled {
     sampling::WallDistance wall;
     sampling::BinnedSums surfaceU;
     sampling::BinnedSums pressureDeviation;
+    // jump: the upstream and downstream ranges from the particles themselves (basins).
+    sampling::ReachSection upstream, downstream;
+    sampling::ReachSection contracted; ///< a gate: 1 to 3 openings past it
 };
 
 /// The files of a jump report besides report.dat.

@@ -246,11 +246,28 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     const BasinSettings& bs = s.basin;
     const bool sill = bs.active && !bs.gate;
     const Scalar t0 = samples[window.front()].t, t1 = samples[window.back()].t;
-    Scalar fMeasured = nan, fBalance = nan, hc = nan, qEnergy = nan;
+    Scalar fMeasured = nan, fBalance = nan, hc = nan, qEnergy = nan, fAllWalls = nan;
+    Scalar fVolume = nan, qEnergyVolume = nan, vc = 0;
+    Scalar v1 = 0, v2 = 0, p1 = 0, p2 = 0, m1 = 0, m2 = 0;
     std::string forceNames;
     if (bs.active) {
         r.section("Basin");
         const sampling::DepthProfile mean = meanProfile(samples, window);
+        // The sections from the particles themselves: the volume depths SUM V / length (the
+        // depth the mass fills, that of an incompressible fluid), and the particles' own
+        // pressure force SUM p V / length and momentum flux SUM m u^2 / length. A shifted,
+        // disordered particle field swells: its surface can read 10 % above the depth its
+        // mass fills (doc/validation.md, "Stilling basins").
+        for (std::size_t i : window) {
+            const Scalar w = 1.0 / static_cast<Scalar>(window.size());
+            v1 += samples[i].upstream.volumeDepth * w;
+            v2 += samples[i].downstream.volumeDepth * w;
+            p1 += samples[i].upstream.pressureForce * w;
+            p2 += samples[i].downstream.pressureForce * w;
+            m1 += samples[i].upstream.momentumFlux * w;
+            m2 += samples[i].downstream.momentumFlux * w;
+            vc += samples[i].contracted.volumeDepth * w;
+        }
         if (bs.gate) {
             const Scalar h0 = profileMean(mean, bs.reservoir.from, bs.reservoir.to);
             r.value("reservoir depth h0 measured", h0, "m",
@@ -269,16 +286,45 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
             qEnergy = hc * std::sqrt(2 * jp.g * std::max<Scalar>(0, E0 - hc));
             r.value("q by the energy equation", qEnergy, "m2/s",
                     "hc sqrt(2 g (E0 - hc)), E0 = h0 + q^2/(2 g h0^2) = " + number(E0) + " m");
+            r.value("contracted depth, volume", vc, "m",
+                    "SUM V / length from 1 to 3 openings past the gate");
+            qEnergyVolume = vc * std::sqrt(2 * jp.g * std::max<Scalar>(0, E0 - vc));
+            r.value("q by the energy equation, volume", qEnergyVolume, "m2/s",
+                    "with the volume contracted depth");
         }
         // The momentum balance from the toe (h1) to the tailwater (h2 measured), per metre:
         // F = rho g (h1^2 - h2^2) / 2 + rho q (U1 - U2), with q the imposed discharge.
         const Scalar U1m = q1 / jr.h1, U2m = q1 / jr.h2;
         fBalance = s.rho0 * jp.g * 0.5 * (jr.h1 * jr.h1 - jr.h2 * jr.h2) +
                    s.rho0 * q1 * (U1m - U2m);
+        // The same balance with the volume depths, and with the particles' own pressure
+        // force and momentum flux instead of the hydrostatic and uniform-velocity terms (the
+        // solver conserves momentum pair by pair: in a steady state that one closes with the
+        // force of all the walls).
+        fVolume = s.rho0 * jp.g * 0.5 * (v1 * v1 - v2 * v2) +
+                               s.rho0 * q1 * (q1 / v1 - q1 / v2);
+        const Scalar fParticles = (p1 + m1) - (p2 + m2);
         if (sill) {
             r.value("apron end", bs.apronEnd, "m", "upstream face of block " + bs.firstBlock);
             r.value("momentum balance F", fBalance, "N/m",
                     "rho g (h1^2 - h2^2)/2 + rho q (U1 - U2), measured h1 and h2, q = h1 U1");
+        }
+        r.value("volume depths h1, h2", v1, "m",
+                "and " + number(v2) + " m: SUM V / length over the two ranges (the surface "
+                "reads " + number(jr.h1) + " and " + number(jr.h2) + " m)");
+        r.value("pressure force at h1, h2", p1, "N/m",
+                "and " + number(p2) + " N/m: SUM p V / length (hydrostatic of the volume "
+                "depths: " + number(0.5 * s.rho0 * jp.g * v1 * v1) + " and " +
+                number(0.5 * s.rho0 * jp.g * v2 * v2) + ")");
+        if (sill) {
+            r.value("momentum balance, volume depths", fVolume, "N/m",
+                    "the formula above with the volume depths");
+            r.value("momentum flux at h1, h2", m1, "N/m",
+                    "and " + number(m2) + " N/m: SUM m u^2 / length (rho q^2 / h of the volume "
+                    "depths: " + number(s.rho0 * q1 * q1 / v1) + " and " +
+                    number(s.rho0 * q1 * q1 / v2) + ")");
+            r.value("momentum balance, particles", fParticles, "N/m",
+                    "(SUM p V + SUM m u^2) / length at h1 minus at h2: the solver's own");
         }
         for (const auto& f : bs.forces) {
             const auto [fx, rows] = meanForce(caseDir, f.name, t0, t1);
@@ -293,6 +339,9 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
                                       f.patches.end() &&
                                   std::find(f.patches.begin(), f.patches.end(), "gate") ==
                                       f.patches.end();
+            if (rows > 0) {
+                fAllWalls = std::isfinite(fAllWalls) ? fAllWalls + fx : fx;
+            }
             if (sill && onBlocks && rows > 0) {
                 fMeasured = std::isfinite(fMeasured) ? fMeasured + fx : fx;
                 forceNames.append(forceNames.empty() ? "" : " + ").append(f.name);
@@ -302,6 +351,9 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
             r.value("force / momentum balance", fMeasured / fBalance, "",
                     forceNames.empty() ? "no forces function on the blocks in controlDict"
                                        : forceNames);
+            r.value("force / balance, volume depths", fMeasured / fVolume, "");
+            r.value("all walls x / balance, particles", fAllWalls / fParticles, "",
+                    "every forces function's total_x (blocks and bed) / the solver's balance");
         }
     }
 
@@ -310,7 +362,9 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
         r.check("force on the blocks within 5% of the momentum balance",
                 within(fMeasured, fBalance, 0.05),
                 forceNames.empty() ? "no forces function on the blocks in system/controlDict"
-                                   : compare(fMeasured, fBalance, "N/m"));
+                                   : compare(fMeasured, fBalance, "N/m") +
+                                         "; with the volume depths " +
+                                         compare(fMeasured, fVolume, "N/m"));
     } else {
         r.check(bs.gate ? "downstream depth within 3% of Belanger h2 of the jet"
                         : "downstream depth within 3% of Belanger h2",
@@ -319,9 +373,11 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     if (bs.gate) {
         r.check("contracted depth within 5% of Cc a",
                 within(hc, bs.contraction * bs.opening, 0.05),
-                compare(hc, bs.contraction * bs.opening, "m"));
+                compare(hc, bs.contraction * bs.opening, "m") + "; volume depth " +
+                    compare(vc, bs.contraction * bs.opening, "m"));
         r.check("discharge within 3% of the energy equation", within(jr.qOut, qEnergy, 0.03),
-                compare(jr.qOut, qEnergy, "m2/s"));
+                compare(jr.qOut, qEnergy, "m2/s") + "; with the volume depth " +
+                    compare(jr.qOut, qEnergyVolume, "m2/s"));
     } else {
         r.check("upstream depth within 3% of h1", within(jr.h1, jp.h1, 0.03),
                 compare(jr.h1, jp.h1, "m"));

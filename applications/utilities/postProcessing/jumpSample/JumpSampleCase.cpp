@@ -241,6 +241,13 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
             const auto& up = s.jump.upstream;
             a.qUpstream = sampling::rangeDischarge(ps, up.from, up.to);
             a.qOut = sampling::sectionDischarge(ps, s.outflowSection, s.sectionWidth);
+            a.upstream = sampling::reachSection(ps, up.from, up.to);
+            a.downstream =
+                sampling::reachSection(ps, s.jump.downstream.from, s.jump.downstream.to);
+            if (s.basin.gate) {
+                a.contracted = sampling::reachSection(ps, s.basin.gateEnd + s.basin.opening,
+                                                      s.basin.gateEnd + 3 * s.basin.opening);
+            }
             // The solver's wall-check radius: its kernel support 3 h = 4 dx.
             a.wall = s.solids ? closestToSolids(ps, *s.solids, 4 * s.dx)
                               : sampling::closestFluidToWall(ps, 4 * s.dx);
@@ -324,6 +331,22 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
         PlotRequest pr;
         pr.dir = result.outputDir;
         pr.title = caseName;
+        // A basin's structures in the field pictures, clipped to the top of the picture by
+        // gnuplot itself; the bed polyline (not level) as an outline down below it.
+        pr.solids = s.surface.floor.solids;
+        if (!s.surface.floor.bed.empty()) {
+            std::vector<Vector2> bed = s.surface.floor.bed;
+            Scalar low = bed.front().y();
+            for (const Vector2& p : bed) {
+                low = std::min(low, p.y());
+            }
+            const Scalar x0 = std::min(bed.front().x(), 0.0) - 1, x1 = std::max(bed.back().x(), s.length) + 1;
+            bed.insert(bed.begin(), Vector2(x0, bed.front().y()));
+            bed.push_back(Vector2(x1, bed.back().y()));
+            bed.push_back(Vector2(x1, low - 1));
+            bed.push_back(Vector2(x0, low - 1));
+            pr.solids.push_back(bed);
+        }
         const std::size_t nProfiles =
             std::min<std::size_t>(static_cast<std::size_t>(s.plots.profiles), samples.size());
         Scalar top = 0;

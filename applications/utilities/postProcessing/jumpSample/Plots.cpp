@@ -93,6 +93,19 @@ std::string plotScript(const PlotRequest& r, std::vector<std::string>& pngs) {
       << "set ylabel 'y [m]'\n"
       << (f.trueAspect ? "set size ratio -1\n" : "set size noratio\n");
     const std::string stretch = f.trueAspect ? "" : " (depth stretched)";
+    // The structures, grey behind the particles.
+    int object = 1;
+    for (const auto& outline : r.solids) {
+        if (outline.size() < 3) {
+            continue;
+        }
+        s << "set object " << object++ << " polygon from ";
+        for (std::size_t k = 0; k <= outline.size(); ++k) {
+            const Vector2& p = outline[k % outline.size()];
+            s << (k ? " to " : "") << num(p.x()) << "," << num(p.y());
+        }
+        s << " fillstyle solid 1.0 fillcolor rgb '#a0a0a0' lw 0 behind\n";
+    }
     const struct {
         const char* prefix;
         int column;

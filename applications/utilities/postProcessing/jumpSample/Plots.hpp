@@ -24,6 +24,9 @@ struct PlotRequest {
     Scalar xMin = 0, xMax = 1;             ///< [m]
     Scalar yMax = 0.05;                    ///< top of the pictures [m]
     Scalar pointSize = 0.3;                ///< gnuplot point size of the field pictures
+    /// Solid outlines drawn grey in the field pictures (a basin's blocks and gate; the bed
+    /// polyline as a closed outline down to the bottom of the picture).
+    std::vector<std::vector<Vector2>> solids;
 };
 
 /// The gnuplot script; 'pngs' receives the final names of the pictures it makes (each is
