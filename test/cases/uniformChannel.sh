@@ -29,6 +29,6 @@ within "discharge in the channel" "$(get 'q upstream range')" 0.01 0.02
 within "discharge out of the outflow buffer" "$(get 'q out (buffer counters)')" 0.01 0.02
 within "discharge into the channel" "$(get 'q in (buffer counters)')" 0.01 0.02
 [ "$(get 'back through the inlet')" = "0" ] || fail "particles went back through the inlet"
-[ "$(get 'below the bed (max)')" = "0" ] || fail "particles below the bed"
+[ "$(get 'behind a wall (max)')" = "0" ] || fail "particles behind a wall"
 [ "$(get 'unaccounted')" = "0" ] || fail "buffer bookkeeping: particles unaccounted for"
 echo "PASS: uniform channel"

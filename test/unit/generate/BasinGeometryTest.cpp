@@ -302,6 +302,8 @@ TEST(BasinInput, refusesGeometryItCannotBuild) {
         {blocks, "gate { x 0.2; opening 0.002; }", "opening", "particle row"},
         {blocks, "gate { x 0.5; opening 0.02; }", "jumpPosition", "downstream of it"},
         {blocks, "gate { x 0.001; opening 0.02; }", "x", "inside the flume"},
+        {blocks, "gate { x 0.2; opening 0.02; thickness 0.016; lipWidth 0.02; }", "lipWidth",
+         "flat lip"},
         {"depth 0.01; froude 3;", "depth 0.01;", "upstream", "one of velocity"},
     };
     for (const Case& c : cases) {
