@@ -1,8 +1,8 @@
 #pragma once
 /// \file BedProfile.hpp
 /// \brief The bed of a basin as a polyline of (x y) points, x non-decreasing, level beyond
-/// its ends (constant/particleProperties 'bed'); shared by jumpGenerate, the solver's start
-/// checks and jumpSample, which measures depths from it.
+/// its ends (constant/particleProperties 'bed'), and the crossing-number test of a closed
+/// outline; shared by jumpGenerate, the solver's start checks and jumpSample.
 
 #include "core/Types.hpp"
 
@@ -37,6 +37,22 @@ inline Scalar bedLevel(const std::vector<Vector2>& bed, Scalar x) {
         }
     }
     return bed.size() == 1 ? bed.front().y() : best;
+}
+
+/// Crossing-number test: whether p lies inside the closed outline 'pts' (points on the
+/// outline itself may go either way; callers that care measure the distance to it).
+inline bool crossingInside(const std::vector<Vector2>& pts, const Vector2& p) {
+    bool in = false;
+    const std::size_t n = pts.size();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+        const Vector2& a = pts[i];
+        const Vector2& b = pts[j];
+        if ((a.y() > p.y()) != (b.y() > p.y()) &&
+            p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
+            in = !in;
+        }
+    }
+    return in;
 }
 
 } // namespace wcsph

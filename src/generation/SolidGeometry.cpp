@@ -1,5 +1,6 @@
 #include "generation/SolidGeometry.hpp"
 
+#include "core/BedProfile.hpp"
 #include "core/Error.hpp"
 
 #include <algorithm>
@@ -22,23 +23,6 @@ Scalar boundaryDistance(const std::vector<Vector2>& pts, const Vector2& x) {
         best = std::min(best, (x - q).norm());
     }
     return best;
-}
-
-/// Crossing-number test (the boundary itself is decided by the caller).
-bool crossingInside(const std::vector<Vector2>& pts, const Vector2& x) {
-    bool in = false;
-    const std::size_t n = pts.size();
-    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-        const Vector2& a = pts[i];
-        const Vector2& b = pts[j];
-        if ((a.y() > x.y()) != (b.y() > x.y())) {
-            const Scalar xc = a.x() + (x.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-            if (x.x() < xc) {
-                in = !in;
-            }
-        }
-    }
-    return in;
 }
 
 /// Largest extent of the polygons' bounding box (the scale of the tolerances).

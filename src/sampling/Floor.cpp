@@ -31,20 +31,6 @@ std::pair<Scalar, Scalar> verticalSpan(const std::vector<Vector2>& pts, Scalar x
     return {lo, hi};
 }
 
-bool insideOutline(const std::vector<Vector2>& pts, const Vector2& p) {
-    bool in = false;
-    const std::size_t n = pts.size();
-    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-        const Vector2& a = pts[i];
-        const Vector2& b = pts[j];
-        if ((a.y() > p.y()) != (b.y() > p.y()) &&
-            p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
-            in = !in;
-        }
-    }
-    return in;
-}
-
 } // namespace
 
 Scalar Floor::bedAt(Scalar x) const { return bed.empty() ? bedY : bedLevel(bed, x); }
@@ -66,7 +52,7 @@ bool Floor::behind(const Vector2& p) const {
         return true;
     }
     for (const auto& s : solids) {
-        if (insideOutline(s, p)) {
+        if (crossingInside(s, p)) {
             return true;
         }
     }

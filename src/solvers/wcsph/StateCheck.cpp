@@ -29,6 +29,15 @@ bool finiteFields(const ParticleSet& ps, std::size_t i) {
            std::isfinite(ps.velocity[i].y()) && std::isfinite(ps.rho[i]);
 }
 
+/// The divergence of a fluid particle found across a wall ('how': the exact depth, if known).
+[[noreturn]] void throwCrossed(const ParticleSet& ps, std::size_t i, Scalar time,
+                               const std::string& how) {
+    std::ostringstream s;
+    s.precision(8);
+    s << "at t = " << time << ": fluid particle crossed a wall" << how << ": " << describe(ps, i);
+    throw DivergenceError(s.str());
+}
+
 bool inBox(const Vector2& x, const Vector2& lo, const Vector2& hi) {
     return x.x() >= lo.x() && x.x() <= hi.x() && x.y() >= lo.y() && x.y() <= hi.y();
 }
@@ -88,12 +97,10 @@ Scalar StateCheck::checkWalls(const ParticleSet& ps, const CellList& cells, Scal
             }
         }
         if (bad < n) {
-            std::ostringstream s;
-            s.precision(8);
-            s << "at t = " << time << ": fluid particle crossed a wall ("
-              << p_.wallDistance(ps.position[bad]) / p_.dx << " dx inside a solid): "
-              << describe(ps, static_cast<std::size_t>(bad));
-            throw DivergenceError(s.str());
+            std::ostringstream depth;
+            depth.precision(8);
+            depth << " (" << p_.wallDistance(ps.position[bad]) / p_.dx << " dx inside a solid)";
+            throwCrossed(ps, static_cast<std::size_t>(bad), time, depth.str());
         }
         return closest;
     }
@@ -145,11 +152,7 @@ Scalar StateCheck::checkWalls(const ParticleSet& ps, const CellList& cells, Scal
         }
     }
     if (bad < n) {
-        std::ostringstream s;
-        s.precision(8);
-        s << "at t = " << time << ": fluid particle crossed a wall: "
-          << describe(ps, static_cast<std::size_t>(bad));
-        throw DivergenceError(s.str());
+        throwCrossed(ps, static_cast<std::size_t>(bad), time, "");
     }
     return closest;
 }

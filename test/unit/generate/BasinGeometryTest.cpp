@@ -2,6 +2,7 @@
 /// mirror points on slopes and at corners, patch ids, the flat polyline against the plain
 /// channel, and jumpGenerateDict's refusals of geometry it cannot build.
 
+#include "GenerateDicts.hpp"
 #include "JumpGenerateCase.hpp"
 
 #include "core/Error.hpp"
@@ -18,10 +19,11 @@
 using namespace wcsph;
 using namespace wcsph::generation;
 using io::Dictionary;
+using test::errorOf;
+using test::parse;
+using test::replaced;
 
 namespace {
-
-const char* physical = "rho0 1000;\ng (0 -9.81 0);\nnu 1e-06;\n";
 
 const char* sillChannel = R"(
 type channel;
@@ -43,28 +45,6 @@ wallHeight 0.15;
 bed ((0 0) (0.15 0) (0.25 0.05) (0.4 0.05));
 blocks { block { type rectangle; x 0.05; width 0.03; height 0.02; } }
 )";
-
-jumpGenerate::GenerateInput parse(const std::string& gen) {
-    return jumpGenerate::parseInput(Dictionary::parse(gen, "system/jumpGenerateDict"),
-                                    Dictionary::parse(physical, "constant/physicalProperties"),
-                                    nullptr, nullptr);
-}
-
-/// The message of the InputError parsing 'gen' throws (empty: none).
-std::string errorOf(const std::string& gen) {
-    try {
-        parse(gen);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    const auto pos = s.find(from);
-    EXPECT_NE(pos, std::string::npos) << from;
-    return s.replace(pos, from.size(), to);
-}
 
 /// The index of the particle at x (within 1e-12), or size() when none.
 std::size_t at(const ParticleSet& ps, const Vector2& x) {

@@ -1,6 +1,7 @@
 /// Unit tests of jumpGenerate's dictionary handling: defaults, derived states, c0, validation
 /// errors with file:line:keyword, and the particleProperties it writes read back.
 
+#include "GenerateDicts.hpp"
 #include "JumpGenerateCase.hpp"
 
 #include "core/Error.hpp"
@@ -19,10 +20,11 @@
 using namespace wcsph;
 using namespace wcsph::jumpGenerate;
 using io::Dictionary;
+using test::errorOf;
+using test::parse;
+using test::replaced;
 
 namespace {
-
-const char* physical = "rho0 1000;\ng (0 -9.81 0);\nnu 1e-06;\n";
 
 const char* fullJump = R"(
 type channel;
@@ -33,27 +35,6 @@ jumpPosition 0.7;
 upstream { depth 0.01; velocity 0.589; }
 downstream { velocity 0.268; }
 )";
-
-GenerateInput parse(const std::string& gen, const std::string& phys = physical) {
-    return parseInput(Dictionary::parse(gen, "system/jumpGenerateDict"),
-                      Dictionary::parse(phys, "constant/physicalProperties"), nullptr, nullptr);
-}
-
-/// The message of the InputError thrown by parsing 'gen' (empty when none).
-std::string errorOf(const std::string& gen, const std::string& phys = physical) {
-    try {
-        parse(gen, phys);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    const auto pos = s.find(from);
-    EXPECT_NE(pos, std::string::npos) << from;
-    return s.replace(pos, from.size(), to);
-}
 
 } // namespace
 
@@ -87,7 +68,7 @@ TEST(JumpGenerateInput, continuityVelocityWhenOnlyDepthGiven) {
 
 TEST(JumpGenerateInput, givenSoundSpeedAndSchemes) {
     const Dictionary gen = Dictionary::parse(std::string(fullJump) + "c0 12;\n", "gen");
-    const Dictionary phys = Dictionary::parse(physical, "phys");
+    const Dictionary phys = Dictionary::parse(test::physical, "phys");
     const Dictionary schemes = Dictionary::parse("kernel wendlandC2;\nhByDx 2;\n", "schemes");
     const Dictionary control = Dictionary::parse(
         "application wcsphFoam;\nwriteFormat binary;\nwritePrecision 8;\ndeltaT 1e-5;\n", "cd");
