@@ -245,7 +245,11 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     // ---- a basin (issue 12): the structures' force, the gate's jet ----
     const BasinSettings& bs = s.basin;
     const bool sill = bs.active && !bs.gate;
-    const Scalar t0 = samples[window.front()].t, t1 = samples[window.back()].t;
+    // The forces' rows over the window; a window of one write time takes the rows since the
+    // write before it (the forces are sampled between writes).
+    const Scalar t1 = samples[window.back()].t;
+    const Scalar t0 = window.size() == 1 && window.front() > 0 ? samples[window.front() - 1].t
+                                                                : samples[window.front()].t;
     Scalar fMeasured = nan, fBalance = nan, hc = nan, qEnergy = nan, fAllWalls = nan;
     Scalar fVolume = nan, qEnergyVolume = nan, vc = 0;
     Scalar v1 = 0, v2 = 0, p1 = 0, p2 = 0, m1 = 0, m2 = 0;
