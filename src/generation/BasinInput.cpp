@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace wcsph::generation {
@@ -187,7 +188,7 @@ void checkBlocks(const Dictionary& d, const BasinSpec& basin, Scalar L, Scalar t
                                            str(yTop(b.outline)) + " m, above the top of the "
                                            "grid " + str(top) + " m (raise height)");
         }
-        Scalar low = b.outline.front().y();
+        Scalar low = std::numeric_limits<Scalar>::infinity(); // the deepest point below the bed
         for (const auto& p : b.outline) {
             low = std::min(low, p.y() - bedLevel(basin.bed, p.x()));
         }

@@ -303,6 +303,32 @@ TEST(BasinInput, refusesGeometryItCannotBuild) {
     EXPECT_NE(high.find("above the side walls"), std::string::npos) << high;
 }
 
+TEST(BasinInput, blocksStandOnALoweredBed) {
+    // A drop of 10 mm, then a sill and a polygon baffle on the lower bed (a held-out user
+    // geometry that a check measuring from y = 0 refused).
+    const std::string drop = replaced(
+        sillChannel, "blocks { endSill { type rectangle; x 0.66; width 0.016; height 0.01; } }",
+        "bed ((0 0) (0.3 0) (0.32 -0.01) (1.2 -0.01));\n"
+        "blocks { chute { type sill; x 0.5; height 0.004; crest 0.006; upstreamSlope 1; }\n"
+        "         baffle { type polygon; points ((0.9 -0.01) (0.916 -0.01) (0.916 0) (0.9 0.004)); } }");
+    const auto in = parse(drop);
+    ASSERT_EQ(in.channel.basin.blocks.size(), 2u);
+    const auto& chute = in.channel.basin.blocks[0].outline;
+    EXPECT_NEAR(chute.front().y(), -0.01, 1e-15); // its base on the lower bed
+    const GeneratedParticles g = generatePatches(in);
+    ASSERT_EQ(g.patches.size(), 3u);
+    EXPECT_GT(g.patches[1].count, 0);
+    EXPECT_GT(g.patches[2].count, 0);
+    // No fluid below the lower bed or inside a block.
+    const SolidGeometry solids = channelSolids(in.channel);
+    for (std::size_t i = 0; i < g.particles.size(); ++i) {
+        if (g.particles.kind[i] == ParticleKind::fluid) {
+            ASSERT_GE(solids.signedDistance(g.particles.position[i]), 0)
+                << g.particles.position[i].transpose();
+        }
+    }
+}
+
 TEST(BasinInput, thinBlockIsWarnedAbout) {
     const auto in = parse(replaced(sillChannel, "width 0.016", "width 0.006"));
     bool warned = false;
