@@ -148,6 +148,11 @@ BlockSpec readBlock(const Dictionary& blocks, const std::string& name,
     if (out.outline.size() >= 2 && out.outline.front() == out.outline.back()) {
         out.outline.pop_back();
     }
+    // Sizes far below the lattice round to repeated corners (0.66 + 1e-300 is 0.66).
+    if (out.outline.size() < 3 || !(std::abs(signedArea(out.outline)) > 0)) {
+        throw blocks.error(name, "block '" + name + "' has no area at these sizes (its corners "
+                                 "coincide in double precision)");
+    }
     return out;
 }
 
@@ -290,6 +295,14 @@ void checkChannelBasin(const Dictionary& d, const ChannelSpec& s) {
     const int nw = s.nWallLayers;
     const Scalar L = s.length;
     if (!basin.bed.empty()) {
+        // Within reach of the flume: the lattice spans the bed's depth and its x range.
+        for (const Vector2& p : basin.bed) {
+            if (!(p.x() >= -L && p.x() <= 2 * L && std::abs(p.y()) <= L)) {
+                throw d.error("bed", "point " + pt(p) + " lies far outside the flume (x in [" +
+                                         str(-L) + ", " + str(2 * L) + "], |y| <= " + str(L) +
+                                         " m, L the length)");
+            }
+        }
         // Level under both buffers and the ghost columns beyond them.
         const Scalar in0 = -(s.inflowLayers + nw) * dx;
         const Scalar out1 = L + (s.outflowLayers + nw) * dx;
@@ -364,6 +377,13 @@ void checkChannelBasin(const Dictionary& d, const ChannelSpec& s) {
             }
         }
     }
+    // The solids must build: what the checks above let through and the polygons still
+    // refuse is named at the entry that made them.
+    try {
+        (void)channelSolids(s);
+    } catch (const Error& e) {
+        throw d.error(!basin.blocks.empty() ? "blocks" : basin.gate ? "gate" : "bed", e.what());
+    }
 }
 
 void checkTankBasin(const Dictionary& d, const TankSpec& t) {
@@ -392,6 +412,17 @@ void checkTankBasin(const Dictionary& d, const TankSpec& t) {
         }
     }
     checkBlocks(d, basin, L, std::max(3 * hMax, t.wallHeight), dx, t.nWallLayers);
+    for (const Vector2& p : basin.bed) {
+        if (!(p.x() >= -L && p.x() <= 2 * L && std::abs(p.y()) <= L)) {
+            throw d.error("bed", "point " + pt(p) + " lies far outside the tank (x in [" +
+                                     str(-L) + ", " + str(2 * L) + "], |y| <= " + str(L) + " m)");
+        }
+    }
+    try {
+        (void)tankSolids(t);
+    } catch (const Error& e) {
+        throw d.error(!basin.blocks.empty() ? "blocks" : "bed", e.what());
+    }
 }
 
 std::unique_ptr<SolidGeometry> readSolids(const Dictionary& props) {

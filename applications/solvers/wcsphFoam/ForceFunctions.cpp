@@ -79,6 +79,11 @@ ForceFunctions::ForceFunctions(const io::Dictionary& controlDict,
                                const io::Time& runTime, bool writer)
     : patches_(patches), writer_(writer), startIndex_(runTime.timeIndex()) {
     if (!controlDict.isDict("functions")) {
+        if (controlDict.found("functions")) {
+            throw controlDict.error("functions", "expected a sub-dictionary of function objects, "
+                                                 "e.g. functions { f { type forces; patches "
+                                                 "(bed); } }");
+        }
         return;
     }
     const io::Dictionary& fns = controlDict.subDict("functions");
@@ -118,7 +123,12 @@ ForceFunctions::ForceFunctions(const io::Dictionary& controlDict,
                 throw d.error("patches", "unknown patch '" + w + "': the case has (" + known +
                                              ") (constant/particleProperties)");
             }
-            f->patches.push_back(static_cast<int>(it - patches_.begin()));
+            const int index = static_cast<int>(it - patches_.begin());
+            if (std::find(f->patches.begin(), f->patches.end(), index) != f->patches.end()) {
+                throw d.error("patches", "patch '" + w + "' is listed twice (its force would "
+                                                         "be counted twice)");
+            }
+            f->patches.push_back(index);
         }
         const std::string control = d.getOrDefault("writeControl", "timeStep");
         if (control == "timeStep") {
