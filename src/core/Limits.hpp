@@ -34,6 +34,8 @@ inline constexpr double minSoundSpeedFactor = 1;
 inline constexpr double maxSoundSpeedFactor = 100;
 /// Flow velocities of the generated states and of the start state [m/s].
 inline constexpr double maxVelocity = 200;
+/// The outflow tailgate's time scale [s] (seconds to minutes in use).
+inline constexpr double maxTailgateTimeScale = 1e6;
 /// Artificial viscosity alpha (0.01 .. 0.1 in use).
 inline constexpr double maxAlpha = 1;
 

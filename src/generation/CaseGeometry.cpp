@@ -256,8 +256,25 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     inflow.checkKeys({"layers"});
     c.inflowLayers = layers(inflow, "layers");
     const Dictionary outflow = d.subDictOrEmpty("outflow");
-    outflow.checkKeys({"layers"});
+    outflow.checkKeys({"layers", "tailgate"});
     c.outflowLayers = layers(outflow, "layers");
+    in.tailgate = outflow.found("tailgate");
+    if (in.tailgate) {
+        if (!outflow.isDict("tailgate")) {
+            throw outflow.error("tailgate", "must be a dictionary: tailgate { } (the default "
+                                            "time scale) or tailgate { timeScale <s>; }");
+        }
+        const Dictionary& tg = outflow.subDict("tailgate");
+        tg.checkKeys({"timeScale"});
+        if (tg.found("timeScale")) {
+            c.tailgateTimeScale = getGreaterThan(tg, "timeScale", 0.0);
+            if (!(c.tailgateTimeScale <= limits::maxTailgateTimeScale)) {
+                throw tg.error("timeScale", "must be at most " +
+                                                str(limits::maxTailgateTimeScale) +
+                                                " s, found " + str(c.tailgateTimeScale));
+            }
+        }
+    }
     in.heightGiven = d.found("height");
     if (in.heightGiven) {
         in.channelHeight = getGreaterThan(d, "height", 0.0);
@@ -381,6 +398,12 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     checkCells(caseDomain(in), in.h(), in.heightGiven ? d : up,
                in.heightGiven ? "height" : (headSetsTop ? upKey : std::string("depth")),
                in.channelHeight);
+
+    if (in.tailgate && c.tailgateTimeScale == 0) {
+        // The time a long wave takes to cross the subcritical reach: the tailgate then
+        // corrects the volume no faster than the flume can pass the news upstream.
+        c.tailgateTimeScale = (c.length - c.jumpPosition) / std::sqrt(g * c.downstream.depth);
+    }
 
     in.waveSpeed = channelWaveSpeed(c.upstream, c.downstream, g);
     if (gate) {

@@ -35,6 +35,7 @@ struct CaseGeometry {
     UpstreamGiven upstreamGiven = UpstreamGiven::velocity;
     bool downstreamDepthGiven = false;
     bool downstreamVelocityGiven = false;
+    bool tailgate = false; ///< outflow { tailgate { } } given (channel.tailgateTimeScale > 0)
 
     Vector2 g = Vector2(0, -9.81);
     Scalar rho0 = 1000;

@@ -82,6 +82,8 @@ BufferState BufferState::read(const fs::path& file) {
     b.backflow = d.getOrDefault<Label>("backflow", 0);
     b.massIn = d.get<double>("massIn");
     b.massOut = d.get<double>("massOut");
+    b.outflowVelocity = d.getOrDefault<double>("outflowVelocity",
+                                               std::numeric_limits<double>::quiet_NaN());
     return b;
 }
 
@@ -98,6 +100,9 @@ std::string BufferState::text() const {
     s << "backflow    " << backflow << ";\n";
     s << "massIn      " << massIn << ";\n";
     s << "massOut     " << massOut << ";\n";
+    if (std::isfinite(outflowVelocity)) {
+        s << "outflowVelocity " << outflowVelocity << "; // the tailgate's, now\n";
+    }
     return s.str();
 }
 
@@ -110,6 +115,9 @@ void BufferState::merge(const BufferState& o) {
     backflow += o.backflow;
     massIn += o.massIn;
     massOut += o.massOut;
+    if (!std::isfinite(outflowVelocity)) {
+        outflowVelocity = o.outflowVelocity;
+    }
 }
 
 Decomposition cutAtEqualCounts(const std::vector<Scalar>& x, int processors, Scalar minCut,

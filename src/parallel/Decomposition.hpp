@@ -12,6 +12,7 @@
 #include "io/dictionary/Dictionary.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,8 @@ struct BufferState {
     Label nextId = 0;
     Label entered = 0, created = 0, toOutlet = 0, removed = 0, backflow = 0;
     double massIn = 0, massOut = 0;
+    /// The tailgate's outflow velocity (the same on every processor); NaN without one.
+    double outflowVelocity = std::numeric_limits<double>::quiet_NaN();
     /// Reads the file (InputError naming file and keyword on a missing entry).
     static BufferState read(const std::filesystem::path& file);
     /// The file's text (17 digits), for io::writeFileAtomic.

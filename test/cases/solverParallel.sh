@@ -37,10 +37,25 @@ setEntry "$base/system/controlDict" writeInterval "$half"
 setEntry "$base/system/controlDict" writeControl adjustableRunTime
 setEntry "$base/system/controlDict" startFrom latestTime
 setEntry "$base/system/controlDict" purgeWrite 0
+# The tailgate on, with a short time scale so that its velocity moves within T: its mass
+# sum is collective, and the parallel runs must still give the serial result bitwise.
+python3 - "$base/system/jumpGenerateDict" <<'PY'
+import re, sys
+p = sys.argv[1]
+s = open(p).read()
+s, n = re.subn(r'(\noutflow[^{]*\{)', r'\1\n    tailgate { timeScale 0.05; }', s, count=1)
+assert n == 1, 'no outflow dictionary in ' + p
+open(p, 'w').write(s)
+PY
 generate "$base"
+grep -q "tailgate" "$base/constant/particleProperties" || fail "no tailgate in particleProperties"
 fresh="$tmpDir/fresh"
 cp -r "$base" "$fresh" # generated, not yet run
 solve "$base"
+u2="$(awk '/^outflow/ { o = 1 } o && $1 == "velocity" { v = $2; sub(/;.*/, "", v); print v; exit }' "$base/constant/particleProperties")"
+uT="$(awk '$1 == "outflowVelocity" { v = $2; sub(/;.*/, "", v); print v; exit }' "$base/$T/uniform/buffers")"
+[ -n "$uT" ] && [ "$uT" != "$u2" ] || fail "the tailgate did not act: outflow velocity '$uT' at $T, U2 $u2"
+echo "ok: the tailgate moved the outflow velocity from $u2 to $uT m/s"
 
 # par NAME NP [CUTS]: a copy of the generated case run on NP processes.
 par() {
@@ -70,6 +85,8 @@ buffersAgree() {
         [ "$(foamValue "$1/$3/uniform/buffers" "$k")" = "$(foamValue "$2/$3/uniform/buffers" "$k")" ] ||
             { echo "uniform/buffers $k: $(foamValue "$1/$3/uniform/buffers" "$k") against $(foamValue "$2/$3/uniform/buffers" "$k")"; return 1; }
     done
+    [ "$(foamValue "$1/$3/uniform/buffers" outflowVelocity)" = "$(foamValue "$2/$3/uniform/buffers" outflowVelocity)" ] ||
+        { echo "uniform/buffers outflowVelocity: $(foamValue "$1/$3/uniform/buffers" outflowVelocity) against $(foamValue "$2/$3/uniform/buffers" outflowVelocity)"; return 1; }
     for k in massIn massOut; do
         awk -v a="$(foamValue "$1/$3/uniform/buffers" "$k")" -v b="$(foamValue "$2/$3/uniform/buffers" "$k")" \
             'BEGIN { d = a - b; if (d < 0) d = -d; m = a < 0 ? -a : a; exit !(d <= 1e-12 * (m + 1e-30)) }' ||

@@ -65,6 +65,9 @@ std::string bufferDict(const boundaries::OpenBoundaries& open) {
     s << "backflow    " << c.backflow << ";\n";
     s << "massIn      " << c.massIn << ";\n";
     s << "massOut     " << c.massOut << ";\n";
+    if (open.hasTailgate()) {
+        s << "outflowVelocity " << open.outflowVelocity() << "; // the tailgate's, now\n";
+    }
     return s.str();
 }
 
@@ -149,6 +152,11 @@ void SolverOutput::printSetup() const {
     if (open_.params().outflow.active) {
         std::cout << "    outflow buffer: U2 = " << open_.params().outflow.velocity
                   << " m/s, level " << open_.params().outflow.depth << " m\n";
+        if (open_.hasTailgate()) {
+            const auto& t = open_.params().tailgate;
+            std::cout << "    tailgate: the outflow velocity holds the fluid mass at "
+                      << t.targetMass << " kg/m, time scale " << t.timeScale << " s\n";
+        }
     }
 }
 
@@ -195,7 +203,12 @@ void SolverOutput::writeTime(Scalar dt) {
     std::cout << "  steps = " << runTime_.timeIndex() << "\n    ExecutionTime = "
               << std::setprecision(4) << cpuSeconds() - cpu0_
               << " s  ClockTime = " << static_cast<long>(wallSeconds() + 0.5) << " s"
-              << std::setprecision(6) << "\n" << std::endl;
+              << std::setprecision(6) << "\n";
+    if (open_.hasTailgate()) {
+        std::cout << "    tailgate: outflow velocity " << open_.outflowVelocity() << " m/s (U2 "
+                  << open_.params().outflow.velocity << " m/s)\n";
+    }
+    std::cout << std::endl;
 }
 
 DivergenceError SolverOutput::diverged(const DivergenceError& e) const {

@@ -281,6 +281,26 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
                               showValue(p.lo.x()) + " .. " + showValue(p.hi.x()));
         }
     }
+    if (o.outflow.active && particles.subDict("outflow").found("tailgate")) {
+        const io::Dictionary& out = particles.subDict("outflow");
+        if (!out.isDict("tailgate")) {
+            throw out.error("tailgate", "must be a dictionary { timeScale; fluidMass; }");
+        }
+        const io::Dictionary& tg = out.subDict("tailgate");
+        tg.checkKeys({"timeScale", "fluidMass"});
+        o.tailgate.active = true;
+        o.tailgate.timeScale = getPositive<double>(tg, "timeScale");
+        o.tailgate.targetMass = getPositive<double>(tg, "fluidMass");
+        if (!(o.tailgate.timeScale <= limits::maxTailgateTimeScale)) {
+            throw tg.error("timeScale", "must be at most " +
+                                            showValue(limits::maxTailgateTimeScale) +
+                                            " s, found " + showValue(o.tailgate.timeScale));
+        }
+        if (!(o.outflow.velocity > 0)) {
+            throw out.error("velocity", "a tailgate needs an outflow velocity above 0 (it "
+                                        "sets the velocity from U2, up to 3 U2)");
+        }
+    }
     o.dx = p.dx;
     o.rho0 = p.eos.rho0;
     o.c0 = p.eos.c0;

@@ -17,9 +17,26 @@ struct BufferZone {
     Scalar bedY = 0; ///< the bed level under the buffer [m] (a basin's bed may differ per end)
 };
 
+/// The outflow's tailgate: the outflow velocity that holds the fluid mass at a target, as a
+/// laboratory tailgate is set until the jump stays where it is wanted. With the velocity U2
+/// fixed, the tailwater settles at h2 = q / U2 whatever the jet brings to the toe; any
+/// momentum the jet loses on its way (numerical viscosity, shifting) then leaves the
+/// tailwater too deep for it, and the toe walks upstream until it drowns the inlet. Holding
+/// the mass instead lets the tailwater find the jet's own conjugate depth, and the toe
+/// stays where the mass puts it.
+///   U = U2 + (M - targetMass) / (rho0 depth timeScale), clamped to 0 .. maxFactor U2,
+/// with M the fluid mass; proportional only, so a restart needs no state beyond M.
+struct Tailgate {
+    bool active = false;
+    Scalar timeScale = 0;  ///< [s]: the mass error relaxes with it
+    Scalar targetMass = 0; ///< [kg/m] the fluid mass held (the start's)
+    Scalar maxFactor = 3;  ///< the velocity stays below maxFactor U2
+};
+
 struct OpenBoundaryParams {
     BufferZone inflow;
     BufferZone outflow;
+    Tailgate tailgate; ///< the outflow velocity from the fluid mass (inactive: U2 fixed)
     Scalar dx = 0;
     Scalar rho0 = 1000;
     Scalar c0 = 10;

@@ -1,6 +1,22 @@
 #include "boundaries/inletOutlet/OpenBoundaries.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace wcsph::boundaries {
+
+Scalar OpenBoundaries::controlOutflow(Scalar fluidMass) {
+    if (!hasTailgate()) {
+        return outflow_.velocity();
+    }
+    const Tailgate& t = p_.tailgate;
+    const BufferZone& z = p_.outflow;
+    const Scalar u =
+        z.velocity + (fluidMass - t.targetMass) / (p_.rho0 * z.depth * t.timeScale);
+    const Scalar uMax = t.maxFactor * std::abs(z.velocity);
+    outflow_.setVelocity(std::clamp<Scalar>(u, 0, uMax));
+    return outflow_.velocity();
+}
 
 void OpenBoundaries::impose(ParticleSet& ps) const {
     inflow_.impose(ps);

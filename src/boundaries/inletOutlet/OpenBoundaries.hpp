@@ -33,6 +33,13 @@ public:
     /// buffer is removed and counted.
     void transfer(ParticleSet& ps);
 
+    /// The tailgate (when there is one): the outflow velocity from the fluid mass M [kg/m],
+    /// summed over every processor; returns the velocity set.
+    Scalar controlOutflow(Scalar fluidMass);
+    bool hasTailgate() const { return p_.tailgate.active && outflow_.active(); }
+    /// The velocity of the outlet particles now [m/s].
+    Scalar outflowVelocity() const { return outflow_.velocity(); }
+
     const BufferCounters& counters() const { return counters_; }
     BufferCounters& counters() { return counters_; }
     Label nextId() const { return inflow_.nextId(); }

@@ -25,6 +25,10 @@ public:
     /// Level of the water in the buffer [m]: highest outlet particle + dx/2 (the initial
     /// level while there is none).
     Scalar level(const ParticleSet& ps) const;
+
+    /// The velocity the outlet particles move with [m/s] (U2, or the tailgate's).
+    Scalar velocity() const { return zone_.velocity; }
+    void setVelocity(Scalar u) { zone_.velocity = u; }
 };
 
 } // namespace wcsph::boundaries

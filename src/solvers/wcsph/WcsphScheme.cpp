@@ -103,6 +103,7 @@ Scalar WcsphScheme::stableDeltaT(Scalar time) {
     }
     sortByCell();
     collectively([&] { checkState(time); });
+    controlTailgate();
     imposeBoundaries();
     sph::ForceExtremes rates = computeForces(); // at t^n
     if (exchange_) {
@@ -159,6 +160,31 @@ void WcsphScheme::checkWalls(Scalar time) {
 
 void WcsphScheme::checkWallsNow(Scalar time) {
     minWallDistance_ = std::min(minWallDistance_, check_.checkWalls(ps_, cells_, time));
+}
+
+/// The mass is summed in fixed point (units of 2^-24 of rho0 dx^2, exact in a double up to
+/// 5e8 particles): integer sums do not depend on the order, so a run split over processors
+/// sets the serial run's velocity bit for bit.
+void WcsphScheme::controlTailgate() {
+    if (!open_ || !open_->hasTailgate()) {
+        return;
+    }
+    const Scalar unit = params_.eos.rho0 * params_.dx * params_.dx * 0x1p-24;
+    const std::vector<std::uint8_t>* halo =
+        exchange_ && !exchange_->halo().empty() ? &exchange_->halo() : nullptr;
+    std::int64_t sum = 0;
+    for (std::size_t i = 0; i < ps_.size(); ++i) {
+        if (ps_.kind[i] == ParticleKind::fluid && !(halo && (*halo)[i])) {
+            sum += std::llround(ps_.mass[i] / unit);
+        }
+    }
+    double total = static_cast<double>(sum);
+    if (exchange_) {
+        const ScopedTimer t(timers_.exchange);
+        exchange_->sumAll(&total, 1);
+    }
+    fluidMass_ = total * unit;
+    open_->controlOutflow(fluidMass_);
 }
 
 /// Bin the particles, put them in cell order, list the walls.

@@ -86,6 +86,8 @@ public:
     /// reduced over all processors (collective; call it on every processor, once, before the
     /// summary). Serial runs: nothing to do.
     void reduceTotals();
+    /// The fluid mass [kg/m] the tailgate last saw (all processors), NaN before or without it.
+    Scalar fluidMass() const { return fluidMass_; }
 
 private:
     void sortByCell();
@@ -97,6 +99,8 @@ private:
     void shiftParticles();
     void checkWallsNow(Scalar time);
     void transferBuffers();
+    /// The tailgate: the outflow velocity from the fluid mass (collective in parallel runs).
+    void controlTailgate();
     /// Run f on every processor; if it threw on any, throw on all (collective), so that no
     /// processor waits for a message from one that stopped.
     template <class F> void collectively(F&& f);
@@ -124,6 +128,7 @@ private:
     std::vector<Vector2> shift_; ///< particle shifting of the last step [m]
     std::vector<Scalar> shiftDivergence_; ///< div of shift_ (correctDensity), else empty
     Scalar minWallDistance_ = std::numeric_limits<Scalar>::infinity();
+    Scalar fluidMass_ = std::numeric_limits<Scalar>::quiet_NaN();
     bool evaluated_ = false; ///< stableDeltaT ran, step may follow
 };
 

@@ -133,3 +133,82 @@ TEST(OpenBoundaries, ImposesHydrostaticInflowState) {
         }
     }
 }
+
+// The tailgate's law: U2 plus the mass error over rho0 h2 timeScale, within 0 .. 3 U2; with
+// no tailgate the velocity stays U2 whatever the mass.
+TEST(OpenBoundaries, TailgateVelocityFollowsTheMassError) {
+    Channel c = makeChannel();
+    {
+        boundaries::OpenBoundaries fixed(c.open);
+        EXPECT_FALSE(fixed.hasTailgate());
+        EXPECT_DOUBLE_EQ(fixed.controlOutflow(123.0), 0.5);
+    }
+    c.open.tailgate = {true, 2.0, 10.0, 3.0};
+    boundaries::OpenBoundaries open(c.open);
+    ASSERT_TRUE(open.hasTailgate());
+    EXPECT_DOUBLE_EQ(open.controlOutflow(10.0), 0.5);
+    // 0.2 kg/m too much: 0.2 / (1000 * 0.02 * 2) = 0.005 m/s faster.
+    EXPECT_NEAR(open.controlOutflow(10.2), 0.505, 1e-12);
+    EXPECT_NEAR(open.outflowVelocity(), 0.505, 1e-12);
+    EXPECT_NEAR(open.controlOutflow(9.8), 0.495, 1e-12);
+    EXPECT_DOUBLE_EQ(open.controlOutflow(-1e9), 0.0); // never back into the flume
+    EXPECT_DOUBLE_EQ(open.controlOutflow(1e9), 1.5);  // at most 3 U2
+    // The outlet particles move with the velocity set.
+    open.controlOutflow(10.2);
+    open.impose(c.ps);
+    for (std::size_t i = 0; i < c.ps.size(); ++i) {
+        if (c.ps.kind[i] == ParticleKind::outlet) {
+            ASSERT_NEAR(c.ps.velocity[i].x(), 0.505, 1e-12);
+        }
+    }
+}
+
+// An outflow that drains too slowly (U2 0.4 m/s under a 0.5 m/s stream) fills the flume;
+// the tailgate holds the fluid mass near its start value by opening up. A particle here is
+// 0.27 % of the mass, so the velocity moves in steps (0.08 m/s a particle at a time scale
+// of 0.01 s): the figures are means over the last quarter of the run.
+TEST(OpenBoundaries, TailgateHoldsTheFluidMass) {
+    auto run = [](bool tailgate, double& uOut) {
+        Channel c = makeChannel();
+        c.open.outflow.velocity = 0.4;
+        auto fluidMass = [&c]() {
+            double m = 0;
+            for (std::size_t i = 0; i < c.ps.size(); ++i) {
+                m += c.ps.kind[i] == ParticleKind::fluid ? c.ps.mass[i] : 0.0;
+            }
+            return m;
+        };
+        const double m0 = fluidMass();
+        c.open.tailgate = {tailgate, 0.01, m0, 3.0};
+        boundaries::OpenBoundaries open(c.open);
+        open.setNextId(c.ps.nextId());
+        solvers::WcsphScheme scheme(c.scheme, c.ps, &open);
+        double t = 0, mSum = 0, uSum = 0;
+        int n = 0;
+        while (t < 0.2) {
+            const double dt = scheme.stableDeltaT(t);
+            if (tailgate) {
+                EXPECT_NEAR(scheme.fluidMass(), fluidMass(), 1e-6 * m0); // what it saw
+            } else {
+                EXPECT_TRUE(std::isnan(scheme.fluidMass()));
+            }
+            scheme.step(dt);
+            t += dt;
+            if (t > 0.15) {
+                mSum += fluidMass();
+                uSum += open.outflowVelocity();
+                ++n;
+            }
+        }
+        uOut = uSum / n;
+        return mSum / n / m0 - 1;
+    };
+    double uFixed = 0, uGate = 0;
+    const double grown = run(false, uFixed);
+    const double held = run(true, uGate);
+    EXPECT_NEAR(uFixed, 0.4, 1e-12);
+    EXPECT_GT(grown, 0.008); // 1.4 %: the flume fills (the stream slows as the level rises)
+    EXPECT_LT(std::abs(held), 0.2 * grown) << held;
+    EXPECT_GT(uGate, 0.45) << uGate; // opened towards the stream's 0.5 m/s
+    EXPECT_LT(uGate, 0.6);
+}

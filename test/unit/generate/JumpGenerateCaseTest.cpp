@@ -542,3 +542,41 @@ TEST(JumpGenerateUpstream, depthOffTheLatticeIsWarned) {
     EXPECT_NE(w.find("not a whole number of dx = 0.002"), std::string::npos) << w;
     EXPECT_NE(w.find("5 rows, 0.01 m (-9.09091 %)"), std::string::npos) << w;
 }
+
+// outflow { tailgate { } }: the default time scale is the long-wave crossing time of the
+// subcritical reach, (L - jumpPosition) / sqrt(g h2); the target mass is the start's fluid
+// mass; the particles are those of the case without it. Without it, particleProperties has
+// no tailgate.
+TEST(JumpGenerateInput, tailgateWritesItsTimeScaleAndTheFluidMass) {
+    const std::string coarse = replaced(fullJump, "dx 0.001;", "dx 0.002;");
+    const GenerateInput plain = parse(coarse);
+    EXPECT_FALSE(plain.tailgate);
+    const ParticleSet ps0 = generate(plain);
+    EXPECT_FALSE(Dictionary::parse(particlePropertiesText(plain, ps0), "pp")
+                     .subDict("outflow")
+                     .found("tailgate"));
+
+    const GenerateInput in = parse(coarse + "outflow { tailgate { } }\n");
+    ASSERT_TRUE(in.tailgate);
+    const double h2 = in.channel.downstream.depth;
+    EXPECT_NEAR(in.channel.tailgateTimeScale, (1.4 - 0.7) / std::sqrt(9.81 * h2), 1e-12);
+    const ParticleSet ps = generate(in);
+    EXPECT_EQ(ps.position, ps0.position);
+    double mass = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        mass += ps.kind[i] == ParticleKind::fluid ? ps.mass[i] : 0.0;
+    }
+    const Dictionary tg = Dictionary::parse(particlePropertiesText(in, ps), "pp")
+                              .subDict("outflow")
+                              .subDict("tailgate");
+    EXPECT_NEAR(tg.get<double>("fluidMass"), mass, 1e-12 * mass);
+    EXPECT_DOUBLE_EQ(tg.get<double>("timeScale"), in.channel.tailgateTimeScale);
+
+    const GenerateInput given = parse(coarse + "outflow { tailgate { timeScale 2.5; } }\n");
+    EXPECT_DOUBLE_EQ(given.channel.tailgateTimeScale, 2.5);
+    EXPECT_NE(errorOf(coarse + "outflow { tailgate { timeScale 0; } }\n")
+                  .find("timeScale: must be greater than 0"),
+              std::string::npos);
+    EXPECT_NE(errorOf(coarse + "outflow { tailgate on; }\n").find("tailgate: must be a dictionary"),
+              std::string::npos);
+}

@@ -127,7 +127,8 @@ const char* const requiredKeys[] = {
     "rollerLengthLevel", "rollerLengthVelocity", "rollerLengthHager", "rollerLengthWangChanson",
     "jumpLength", "profileRmsHager", "headLossRatioMeasured", "headLossRatioExactMeasured",
     "headLossRatioExactBelanger", "regime", "toeRms", "toeFrequency", "surfaceFluctuation",
-    "densityNoiseSubcritical", "densityNoiseRoller", "minBedDistanceDx", "targetsPassed",
+    "densityNoiseSubcritical", "densityNoiseRoller", "minBedDistanceDx", "h1VolumeDepth",
+    "h2VolumeDepth", "h2VolumeError", "tailgateVelocityOverU2", "targetsPassed",
     "targetsTotal"};
 
 /// reportValues.dat as a map; fails the test on a line that is not exactly "key value" or
@@ -388,6 +389,10 @@ TEST(JumpSampleRun, latticeJumpPassesAndWritesItsFiles) {
     EXPECT_NEAR(std::stod(v.at("Fr1Imposed")), 1.88053, 1e-5);
     EXPECT_NEAR(std::stod(v.at("toeOverL")), 0.5, 0.01);
     EXPECT_NEAR(std::stod(v.at("minBedDistanceDx")), 0.5, 1e-9); // the lattice's first row
+    // The volume depths of a lattice are its depths (its particles fill dx^2 each).
+    EXPECT_NEAR(std::stod(v.at("h2VolumeDepth")), 0.022, 1e-4);
+    EXPECT_NEAR(std::stod(v.at("h1VolumeDepth")), 0.01, 1e-4);
+    EXPECT_EQ(v.at("tailgateVelocityOverU2"), "nan"); // no uniform/buffers with one
     EXPECT_NEAR(std::stod(v.at("rollerLengthHager")), 0.01 * (-12 + 160 * std::tanh(1.88053 / 20)),
                 1e-6);
     // A step with a forward surface velocity everywhere: no roller, no wave train.

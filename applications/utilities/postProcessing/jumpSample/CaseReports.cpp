@@ -43,6 +43,8 @@ std::optional<Buffers> readBuffers(const fs::path& timeDir) {
     b.backflow = d.getOrDefault<Label>("backflow", 0);
     b.massIn = d.getOrDefault<Scalar>("massIn", 0);
     b.massOut = d.getOrDefault<Scalar>("massOut", 0);
+    b.outflowVelocity =
+        d.getOrDefault<Scalar>("outflowVelocity", std::numeric_limits<Scalar>::quiet_NaN());
     return b;
 }
 

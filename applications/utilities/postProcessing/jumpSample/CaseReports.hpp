@@ -13,6 +13,7 @@
 #include "sampling/WallDistance.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,8 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
 struct Buffers {
     Label created = 0, removed = 0, backflow = 0;
     Scalar massIn = 0, massOut = 0;
+    /// The tailgate's outflow velocity at that time [m/s]; NaN without a tailgate.
+    Scalar outflowVelocity = std::numeric_limits<Scalar>::quiet_NaN();
 };
 /// <timeDir>/uniform/buffers, when it exists.
 std::optional<Buffers> readBuffers(const std::filesystem::path& timeDir);

@@ -146,6 +146,21 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     r.value("h2 measured", jr.h2, "m", "mean over " + rangeText(jp.downstream));
     r.value("h2 relative error", 100 * (jr.h2 / jp.h2 - 1), "%", "against Belanger");
     r.value("h2 Belanger of measured h1", jr.h2FromMeasured, "m", "from measured h1, Fr1");
+    // The depth the mass fills, SUM V / length over the same ranges: it is what the
+    // hydrostatic pressure on the bed carries. A disordered, shifted particle field swells,
+    // and its surface then reads above it (doc/jumpSample.md, "Volume depths").
+    Scalar vol1 = 0, vol2 = 0;
+    for (const std::size_t i : window) {
+        vol1 += samples[i].upstream.volumeDepth / static_cast<Scalar>(window.size());
+        vol2 += samples[i].downstream.volumeDepth / static_cast<Scalar>(window.size());
+    }
+    {
+        r.value("h1 volume depth", vol1, "m", "SUM m/rho / length over the upstream range");
+        r.value("h2 volume depth", vol2, "m", "SUM m/rho / length over the downstream range");
+        r.value("h2 volume depth error", 100 * (vol2 / jp.h2 - 1), "%", "against Belanger");
+        r.value("h2 surface above volume", jr.h2 - vol2, "m",
+                "downstream range: the swelling of a disordered particle field");
+    }
     if (s.continuityDepth > 0) {
         r.value("h2 continuity h1 U1/U2", s.continuityDepth, "m",
                 "U2 = " + number(s.U2) + " m/s imposed at the outflow");
@@ -170,6 +185,30 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
                 "mass turned fluid at the inflow / (rho0 dt)");
         r.value("q out (buffer counters)", (b1->massOut - b0->massOut) / (s.rho0 * span),
                 "m2/s", "mass removed at the outflow / (rho0 dt)");
+    }
+    Scalar tailgateU = nan;
+    {
+        // The tailgate (particleProperties outflow { tailgate }): its velocity over the
+        // window, and the tailwater depth it lets through, q / U.
+        std::vector<Scalar> us;
+        for (const std::size_t k : window) {
+            const auto b = readBuffers(caseDir / samples[k].name);
+            if (b && std::isfinite(b->outflowVelocity)) {
+                us.push_back(b->outflowVelocity);
+            }
+        }
+        if (!us.empty()) {
+            Scalar u = 0;
+            for (const Scalar v : us) {
+                u += v / static_cast<Scalar>(us.size());
+            }
+            tailgateU = u;
+            r.value("tailgate outflow velocity", u, "m/s",
+                    "window mean of " + std::to_string(us.size()) + " writes; U2 " +
+                        number(s.U2) + " m/s");
+            r.value("tailgate velocity / U2 - 1", 100 * (u / s.U2 - 1), "%",
+                    "the tailwater it holds: q / U = " + number(q1 / u) + " m");
+        }
     }
 
     r.section("Toe and roller");
@@ -427,6 +466,10 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     jumpValues(s, jr, st, values);
     values.set("minBedDistanceDx", wall.distance / s.dx);
     values.set("minBedDistanceTime", wall.time);
+    values.set("h1VolumeDepth", vol1);
+    values.set("h2VolumeDepth", vol2);
+    values.set("h2VolumeError", 100 * (vol2 / jp.h2 - 1));
+    values.set("tailgateVelocityOverU2", tailgateU / s.U2);
 }
 
 

@@ -97,6 +97,17 @@ Dictionary boxDict(const generation::Box& b) {
     return d;
 }
 
+/// The mass of the fluid particles [kg per metre of width].
+Scalar fluidMass(const ParticleSet& ps) {
+    Scalar m = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) {
+            m += ps.mass[i];
+        }
+    }
+    return m;
+}
+
 } // namespace
 
 std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& ps,
@@ -134,6 +145,13 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
         outflow.set("layers", std::to_string(c.outflowLayers));
         if (basin) {
             outflow.set("bedY", len(generation::bedLevel(c.basin.bed, c.length)));
+        }
+        if (c.tailgateTimeScale > 0) {
+            // The mass the tailgate holds: the fluid of the start (the step at jumpPosition).
+            Dictionary tailgate;
+            tailgate.set("timeScale", formatNumber(c.tailgateTimeScale));
+            tailgate.set("fluidMass", formatNumber(fluidMass(ps)));
+            outflow.setDict("tailgate", tailgate);
         }
         d.setDict("outflow", outflow);
         if (c.basin.gate) {
@@ -267,7 +285,12 @@ std::string summaryText(const GenerateInput& in, const ParticleSet& ps,
            << "    downstream depth " << c.downstream.depth << " m"
            << (in.downstreamDepthGiven ? "" : " (Belanger)") << ", velocity "
            << c.downstream.velocity << " m/s"
-           << (in.downstreamVelocityGiven ? "" : " (continuity)") << "\n"
+           << (in.downstreamVelocityGiven ? "" : " (continuity)") << "\n";
+        if (c.tailgateTimeScale > 0) {
+            os << "    tailgate   the outflow velocity holds the fluid mass " << fluidMass(ps)
+               << " kg/m, time scale " << c.tailgateTimeScale << " s\n";
+        }
+        os
            << "    buffers    inflow " << c.inflowLayers << " layers, outflow "
            << c.outflowLayers << " layers; bed " << c.nWallLayers << " layers\n";
     } else {
