@@ -256,8 +256,10 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     inflow.checkKeys({"layers"});
     c.inflowLayers = layers(inflow, "layers");
     const Dictionary outflow = d.subDictOrEmpty("outflow");
-    outflow.checkKeys({"layers", "tailgate"});
+    outflow.checkKeys({"layers", "tailgate", "profile"});
     c.outflowLayers = layers(outflow, "layers");
+    c.outflowFluidProfile = io::getEnumOrDefault<bool>(
+        outflow, "profile", {{"uniform", false}, {"fluid", true}}, false);
     in.tailgate = outflow.found("tailgate");
     if (in.tailgate) {
         if (!outflow.isDict("tailgate")) {

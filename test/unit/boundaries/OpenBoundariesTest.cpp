@@ -212,3 +212,55 @@ TEST(OpenBoundaries, TailgateHoldsTheFluidMass) {
     EXPECT_GT(uGate, 0.45) << uGate; // opened towards the stream's 0.5 m/s
     EXPECT_LT(uGate, 0.6);
 }
+
+// outflow { profile fluid; }: the outlet particles take the shape of the fluid arriving
+// (a wall jet, fast at the bed), scaled to the imposed velocity, and move each at its own
+// speed; the uniform outflow ignores the fluid.
+TEST(OpenBoundaries, OutflowTakesTheProfileOfTheArrivingFluid) {
+    Channel c = makeChannel();
+    for (std::size_t i = 0; i < c.ps.size(); ++i) {
+        if (c.ps.kind[i] == ParticleKind::fluid) {
+            c.ps.velocity[i] = Vector2(1.0 - 40.0 * c.ps.position[i].y(), 0.3); // 1 .. 0.2 m/s
+        }
+    }
+    const auto outletU = [&](const boundaries::OpenBoundaries& open, double yLo, double yHi) {
+        ParticleSet ps = c.ps;
+        open.impose(ps);
+        double u = 0;
+        int n = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] == ParticleKind::outlet && ps.position[i].y() >= yLo &&
+                ps.position[i].y() < yHi) {
+                u += ps.velocity[i].x();
+                ++n;
+                EXPECT_EQ(ps.velocity[i].y(), 0.0);
+            }
+        }
+        EXPECT_GT(n, 0);
+        return u / n;
+    };
+    const boundaries::OpenBoundaries uniform(c.open);
+    EXPECT_DOUBLE_EQ(outletU(uniform, 0, 0.008), 0.5);
+    EXPECT_DOUBLE_EQ(outletU(uniform, 0.012, 0.02), 0.5);
+
+    c.open.outflow.fluidProfile = true;
+    const boundaries::OpenBoundaries profiled(c.open);
+    // The fluid in the last 4 dx: bins of 2 dx (8 mm), means at y = 2 and 6 mm (rows at 2, 6
+    // mm) and 10, 14 mm and 18 mm; depth mean 1 - 40 * 0.01 = 0.6 m/s.
+    const double mean = 1.0 - 40.0 * 0.01;
+    const double bottom = (1.0 - 40.0 * 0.004) / mean; // bin 0: rows at 2 and 6 mm
+    const double top = (1.0 - 40.0 * 0.018) / mean;    // bin 2: the row at 18 mm
+    EXPECT_NEAR(outletU(profiled, 0, 0.008), 0.5 * bottom, 1e-9);
+    EXPECT_NEAR(outletU(profiled, 0.016, 0.02), 0.5 * top, 1e-9);
+    // Advected each at its own speed.
+    ParticleSet ps = c.ps;
+    profiled.impose(ps);
+    const std::vector<Vector2> x0 = ps.position;
+    profiled.advect(ps, x0, 0.01);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::outlet) {
+            EXPECT_NEAR(ps.position[i].x(), x0[i].x() + 0.01 * ps.velocity[i].x(), 1e-15);
+            EXPECT_EQ(ps.position[i].y(), x0[i].y());
+        }
+    }
+}
