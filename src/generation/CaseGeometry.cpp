@@ -256,10 +256,8 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     inflow.checkKeys({"layers"});
     c.inflowLayers = layers(inflow, "layers");
     const Dictionary outflow = d.subDictOrEmpty("outflow");
-    outflow.checkKeys({"layers", "tailgate", "profile"});
+    outflow.checkKeys({"layers", "tailgate"});
     c.outflowLayers = layers(outflow, "layers");
-    c.outflowFluidProfile = io::getEnumOrDefault<bool>(
-        outflow, "profile", {{"uniform", false}, {"fluid", true}}, false);
     in.tailgate = outflow.found("tailgate");
     if (in.tailgate) {
         if (!outflow.isDict("tailgate")) {

@@ -65,8 +65,6 @@ struct ChannelSpec {
     /// The outflow's tailgate (doc/jumpGenerate.md "Tailgate"): > 0 is its time scale [s],
     /// the outflow velocity then holds the fluid mass at its initial value; 0 = off (U2 fixed).
     Scalar tailgateTimeScale = 0;
-    /// outflow { profile fluid; }: outlet particles take the arriving flow's profile.
-    bool outflowFluidProfile = false;
     HydrostaticParams fluid;
     BasinSpec basin; ///< bed and structures; with a gate, 'upstream' is the reservoir
     /// With a gate: the jet state between the gate and jumpPosition (the contracted depth).

@@ -86,10 +86,6 @@ boundaries::BufferZone readZone(const io::Dictionary& pp, const std::string& nam
     }
     z.layers = getInRangeOrDefault(d, "layers", limits::minLayers, limits::maxLayers, 4);
     z.bedY = d.found("bedY") ? finite(d, "bedY") : 0.0;
-    if (name == "outflow") {
-        z.fluidProfile =
-            getEnumOrDefault<bool>(d, "profile", {{"uniform", false}, {"fluid", true}}, false);
-    }
     if (!(z.xEnd > z.xStart)) {
         throw d.error("xEnd", "must be greater than xStart");
     }

@@ -15,10 +15,6 @@ struct BufferZone {
     Scalar velocity = 0; ///< imposed horizontal velocity [m/s]
     int layers = 4;
     Scalar bedY = 0; ///< the bed level under the buffer [m] (a basin's bed may differ per end)
-    /// Outflow only: false, every outlet particle moves at the velocity (the paper's); true,
-    /// each moves at the velocity times the profile of the fluid arriving at its height,
-    /// u(y) / its depth mean (OutflowBuffer.hpp).
-    bool fluidProfile = false;
 };
 
 /// The outflow's tailgate: the outflow velocity that holds the fluid mass at a target, as a

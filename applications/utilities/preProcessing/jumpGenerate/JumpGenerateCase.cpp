@@ -146,9 +146,6 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
         if (basin) {
             outflow.set("bedY", len(generation::bedLevel(c.basin.bed, c.length)));
         }
-        if (c.outflowFluidProfile) {
-            outflow.set("profile", "fluid");
-        }
         if (c.tailgateTimeScale > 0) {
             // The mass the tailgate holds: the fluid of the start (the step at jumpPosition).
             Dictionary tailgate;
