@@ -142,7 +142,13 @@ void SolverOutput::printSetup() const {
               << (sp.singleFields ? ", fields U rho p in single precision" : "")
               << (sp.singlePairs ? ", float pair loops" : ", double pair loops")
               << (sp.shifting.active ? ", particle shifting sun2017 (C = " +
-                                           showNumber(sp.shifting.coefficient) + ")"
+                                           showNumber(sp.shifting.coefficient) +
+                                           (sp.shifting.wallBand > 0
+                                                ? ", within " +
+                                                      showNumber(sp.shifting.wallBand) +
+                                                      " dx of a wall"
+                                                : std::string()) +
+                                           ")"
                                      : "")
               << ", threads " << omp_get_max_threads() << "\n";
     if (open_.params().inflow.active) {

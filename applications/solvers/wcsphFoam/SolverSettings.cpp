@@ -26,7 +26,7 @@ namespace {
 sph::ShiftingParams readShifting(const io::Dictionary& d) {
     d.checkKeys({"type", "coefficient", "antiClumping", "nearSurface", "surfaceBand",
                  "freeSurface", "maxShift", "correctDensity", "maxVolumeChange",
-                 "allowTension"});
+                 "allowTension", "wallBand"});
     sph::ShiftingParams s;
     // Off unless asked for: with it the full jump's tailwater rises 4 % above Belanger's
     // depth and the toe walks upstream (doc/validation.md, "Strong jets"), so the paper's
@@ -42,6 +42,8 @@ sph::ShiftingParams readShifting(const io::Dictionary& d) {
     s.allowTension = d.getOrDefault<bool>("allowTension", s.allowTension);
     s.maxVolumeChange =
         io::getInRangeOrDefault(d, "maxVolumeChange", 0.0, 1.0, s.maxVolumeChange);
+    // Within the support (4 dx): the scan looks at the cell rows of the support only.
+    s.wallBand = io::getInRangeOrDefault(d, "wallBand", 0.0, 4.0, s.wallBand);
     return s;
 }
 

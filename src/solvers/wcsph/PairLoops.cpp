@@ -79,7 +79,8 @@ public:
                                     shifting_.coefficient * Ma * 4 * h_ * h_,
                                     shifting_.maxShift * dx_,
                                     band * band,
-                                    shift.data()};
+                                    shift.data(),
+                                    shifting_.wallBand * dx_ * shifting_.wallBand * dx_};
         shiftBand_(body, n);
         if (!shifting_.correctDensity) {
             divergence.clear();

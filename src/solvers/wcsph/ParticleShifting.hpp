@@ -84,11 +84,12 @@ struct SurfaceBandShift {
     Scalar maxShift; ///< [m]
     Scalar band2;    ///< (surfaceBand dx)^2 [m2]
     Vector2* shift;  ///< out
+    Scalar wallBand2 = 0; ///< (wallBand dx)^2 [m2]; 0: every fluid particle shifts
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
         for (std::ptrdiff_t i = i0; i < i1; ++i) {
-            if (kind[i] != ParticleKind::fluid) {
+            if (kind[i] != ParticleKind::fluid || (wallBand2 > 0 && !nearWall(i))) {
                 shift[i].setZero();
                 continue;
             }
@@ -96,6 +97,25 @@ struct SurfaceBandShift {
             const bool inside = gamma >= p.nearSurface; // not a surface particle itself
             shift[i] = sph::shiftFrom(sums[i], D, 0.0, maxShift, p, inside && nearSurface(i));
         }
+    }
+
+    /// A wall particle closer than the wall band (within the cell rows of the support).
+    bool nearWall(std::ptrdiff_t i) const {
+        const double xi = a.x[i], yi = a.y[i];
+        std::uint32_t rb[3], re[3];
+        cells.rowRanges(Vector2(xi, yi), rb, re);
+        for (int row = 0; row < 3; ++row) {
+            for (std::uint32_t j = rb[row]; j < re[row]; ++j) {
+                if (kind[j] != ParticleKind::wall) {
+                    continue;
+                }
+                const double rx = xi - a.x[j], ry = yi - a.y[j];
+                if (rx * rx + ry * ry < wallBand2) {
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     bool nearSurface(std::ptrdiff_t i) const {

@@ -50,6 +50,11 @@ struct ShiftingParams {
     /// at rho0 (or at the particle's own density, if already below).
     bool allowTension = false;
     Scalar maxVolumeChange = 0.01; ///< largest |div dr| of one step (relative density change)
+    /// > 0: only fluid particles with a wall particle closer than wallBand dx shift (the
+    /// rows next to the walls, where the disorder of a strong jet breaks the wall's hold);
+    /// 0: every fluid particle. The bulk then keeps the paper's scheme: shifting the whole
+    /// water swells it (doc/validation.md, "The bed band").
+    Scalar wallBand = 0;
 };
 
 /// The sums of one particle over its neighbours, per lane (T = double or a simd vector).

@@ -219,6 +219,63 @@ TEST(WcsphScheme, ShiftingKeepsTheSurfaceRowsInTheWater) {
     EXPECT_GT(secondRowLift(0.0), 1e-6);
 }
 
+// shifting { wallBand N; }: only fluid particles with a wall particle closer than N dx
+// shift. On the coarse tank's lattice, disturbed so that every particle has a shift, the
+// particles farther than the band from every wall do not move, those next to the bed do,
+// and with no band (0) the far ones move too.
+TEST(WcsphScheme, ShiftingWallBandLeavesTheBulkAlone) {
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) { // a deterministic disorder of 0.1 dx
+            ps.position[i] += 0.1 * t.dx * Vector2(std::sin(37.0 * i), std::cos(91.0 * i));
+        }
+    }
+    solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+    p.shifting.active = true;
+    p.shifting.surfaceBand = 0;
+    auto moved = [&](double wallBand, double& near, double& far) {
+        p.shifting.wallBand = wallBand;
+        const auto loops = solvers::makePairLoops(p);
+        CellList cells(p.lo, p.hi, loops->support() + p.skin * p.h);
+        cells.build(ps.position);
+        ParticleSet q = ps;
+        q.permute(cells.order());
+        PairArrays a;
+        a.pack(q);
+        std::vector<Vector2> shift;
+        std::vector<Scalar> div;
+        loops->shifts(a, cells, q.kind.data(), 0.3 * p.eos.c0, shift, div);
+        near = far = 0;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            if (q.kind[i] != ParticleKind::fluid) {
+                continue;
+            }
+            // Distance to the nearest wall particle, in dx.
+            double d2 = 1e300;
+            for (std::size_t j = 0; j < q.size(); ++j) {
+                if (q.kind[j] == ParticleKind::wall) {
+                    d2 = std::min(d2, (q.position[i] - q.position[j]).squaredNorm());
+                }
+            }
+            const double d = std::sqrt(d2) / t.dx;
+            const double s = shift[i].norm() / t.dx;
+            if (d < 1.2) {
+                near = std::max(near, s);
+            } else if (d > 2.2) {
+                far = std::max(far, s);
+            }
+        }
+    };
+    double near = 0, far = 0;
+    moved(2.0, near, far);
+    EXPECT_GT(near, 1e-4);
+    EXPECT_EQ(far, 0.0);
+    moved(0.0, near, far);
+    EXPECT_GT(near, 1e-4);
+    EXPECT_GT(far, 1e-4);
+}
+
 // The divergence pass of the density correction (solvers/wcsph/ParticleShifting.hpp) on the
 // coarse tank's lattice, for fields whose divergence is known: a uniform shift moves the
 // water rigidly and changes no density (zero to round-off more than a support from the
