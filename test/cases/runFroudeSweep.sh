@@ -2,7 +2,8 @@
 # Case test: the Froude sweep's 'Allrun -test' (two coarse, short cases) through the real
 # applications, in a copy of the tutorial whose path holds a space and a stand-in project
 # folder whose bin/ holds the freshly built binaries. Checks: the cases were built from the
-# template (upstream by froude, Belanger and continuity downstream, shifting on), the
+# template (upstream by froude, Belanger and continuity downstream, shifting on, alpha by
+# Fr1, the tailgate), the
 # estimate was printed, jumpGenerate and wcsphFoam ran to 'End', jumpSample wrote
 # report.dat, the summary has a row per case, the plots exist; a second Allrun skips the
 # finished cases; Allclean removes what the sweep wrote and nothing else.
@@ -48,6 +49,11 @@ for n in "${cases[@]}"; do
     grep -Eq '^dx[[:space:]]+0\.0025;' "$c/system/jumpGenerateDict" || fail "$n: -test dx not set"
     grep -Eq '^endTime[[:space:]]+0\.1;' "$c/system/controlDict" || fail "$n: -test endTime not set"
     grep -q 'type        sun2017;' "$c/system/sphSchemes" || fail "$n: shifting not on"
+    # The viscosity by Fr1: sweepDict's strongAlpha (0.1) from strongFroude (2.5) on.
+    alpha="$(awk '$1 == "alpha" { v = $2; sub(/;.*/, "", v); print v; exit }' "$c/system/sphSchemes")"
+    want=0.02; [ "$n" = Fr4.00 ] && want=0.1
+    [ "$alpha" = "$want" ] || fail "$n: alpha $alpha, expected $want"
+    grep -q 'tailgate' "$c/constant/particleProperties" || fail "$n: no tailgate"
     # Belanger and continuity downstream: the two depths jumpGenerate prints agree.
     p="$c/constant/particleProperties"
     [ "$(foamDictValue "$p" BelangerDepth)" = "$(foamDictValue "$p" continuityDepth)" ] ||
