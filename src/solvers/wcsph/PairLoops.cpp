@@ -66,8 +66,15 @@ public:
         const auto n = static_cast<std::ptrdiff_t>(a.size());
         shift.resize(a.size());
         shiftSums_.resize(a.size());
-        const ParticleShifting<Kernel> sums{a, cells, kind, K_, shifting_.antiClumping,
-                                            1.0 / K_.W(dx_ * dx_), shiftSums_.data()};
+        // With a wall band, pass 2 reads the sums of the band and of the particles within
+        // the surface band of it only: the rest of the water is skipped (1 % margin on the
+        // triangle inequality), as long as that reach lies within the support.
+        const Scalar reach = (shifting_.wallBand + shifting_.surfaceBand) * dx_ * 1.01;
+        const Scalar sumBand2 =
+            shifting_.wallBand > 0 && reach * reach <= K_.support2() ? reach * reach : 0.0;
+        const ParticleShifting<Kernel> sums{a,      cells, kind, K_, shifting_.antiClumping,
+                                            1.0 / K_.W(dx_ * dx_), shiftSums_.data(),
+                                            sumBand2};
         shiftSumLoop_(sums, n);
         const Scalar Ma = maxSpeed / c0_;
         const Scalar band = shifting_.surfaceBand * dx_;

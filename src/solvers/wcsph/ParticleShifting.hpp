@@ -17,6 +17,27 @@
 
 namespace wcsph::solvers {
 
+/// Whether a wall particle lies closer than sqrt(r2) to particle i (r2 at most the support's
+/// square: the scan covers the cell rows of the support only).
+inline bool wallWithin(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                       std::ptrdiff_t i, Scalar r2) {
+    const double xi = a.x[i], yi = a.y[i];
+    std::uint32_t rb[3], re[3];
+    cells.rowRanges(Vector2(xi, yi), rb, re);
+    for (int row = 0; row < 3; ++row) {
+        for (std::uint32_t j = rb[row]; j < re[row]; ++j) {
+            if (kind[j] != ParticleKind::wall) {
+                continue;
+            }
+            const double rx = xi - a.x[j], ry = yi - a.y[j];
+            if (rx * rx + ry * ry < r2) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
 /// Pass 1: the sums of every fluid particle over its neighbour candidates; 'gamma' holds the
 /// whole kernel sum (the particle's own W(0) V_i included). Other particles get gamma = 1:
 /// they never count as surface particles.
@@ -32,6 +53,9 @@ template <class Kernel> struct ParticleShifting {
     Scalar R;        ///< anti-clumping coefficient
     Scalar invWdx;   ///< 1 / W(dx)
     sph::ShiftingSums<Scalar>* sums; ///< out
+    /// > 0: only particles with a wall closer than sqrt(sumBand2) get sums (the wall band
+    /// plus the surface band: what pass 2 reads); the others get gamma = 1. 0: all.
+    Scalar sumBand2 = 0;
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
@@ -42,7 +66,8 @@ template <class Kernel> struct ParticleShifting {
         const double* V = a.vol.data();
         const Scalar selfW0 = Kl.W(0.0);
         for (std::ptrdiff_t i = i0; i < i1; ++i) {
-            if (kind[i] != ParticleKind::fluid) {
+            if (kind[i] != ParticleKind::fluid ||
+                (sumBand2 > 0 && !wallWithin(a, cells, kind, i, sumBand2))) {
                 sums[i] = sph::ShiftingSums<Scalar>{};
                 sums[i].gamma = 1;
                 continue;
@@ -100,23 +125,7 @@ struct SurfaceBandShift {
     }
 
     /// A wall particle closer than the wall band (within the cell rows of the support).
-    bool nearWall(std::ptrdiff_t i) const {
-        const double xi = a.x[i], yi = a.y[i];
-        std::uint32_t rb[3], re[3];
-        cells.rowRanges(Vector2(xi, yi), rb, re);
-        for (int row = 0; row < 3; ++row) {
-            for (std::uint32_t j = rb[row]; j < re[row]; ++j) {
-                if (kind[j] != ParticleKind::wall) {
-                    continue;
-                }
-                const double rx = xi - a.x[j], ry = yi - a.y[j];
-                if (rx * rx + ry * ry < wallBand2) {
-                    return true;
-                }
-            }
-        }
-        return false;
-    }
+    bool nearWall(std::ptrdiff_t i) const { return wallWithin(a, cells, kind, i, wallBand2); }
 
     bool nearSurface(std::ptrdiff_t i) const {
         const double xi = a.x[i], yi = a.y[i];
