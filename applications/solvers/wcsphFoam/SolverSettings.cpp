@@ -298,6 +298,14 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
                                             showValue(limits::maxTailgateTimeScale) +
                                             " s, found " + showValue(o.tailgate.timeScale));
         }
+        // No more water than the domain box could hold: a target beyond it would drain the
+        // flume at the clamp (3 U2) for ever.
+        const double full = p.eos.rho0 * (p.hi.x() - p.lo.x()) * (p.hi.y() - p.lo.y());
+        if (!(o.tailgate.targetMass <= full)) {
+            throw tg.error("fluidMass", showValue(o.tailgate.targetMass) +
+                                            " kg/m is more water than the domain box holds (" +
+                                            showValue(full) + " kg/m at rho0)");
+        }
         if (!(o.outflow.velocity > 0)) {
             throw out.error("velocity", "a tailgate needs an outflow velocity above 0 (it "
                                         "sets the velocity from U2, up to 3 U2)");
