@@ -176,6 +176,20 @@ TEST(WcsphScheme, CoarseHydrostaticTankWithShiftingStaysAtRest) {
 // row through the band. Without the band (surfaceBand 0) the second row moves up, out of the
 // water: the swelling of issue 11. (Within a support of the side walls, the ghosts above the
 // water tilt the normal of the surface particles; those are left out.)
+/// The shifts of one shifting pass over ps at Ma = 0.3 (ps is put in cell order).
+std::vector<Vector2> shiftsOf(const solvers::SchemeParams& p, ParticleSet& ps) {
+    const auto loops = solvers::makePairLoops(p);
+    CellList cells(p.lo, p.hi, loops->support() + p.skin * p.h);
+    cells.build(ps.position);
+    ps.permute(cells.order());
+    PairArrays a;
+    a.pack(ps);
+    std::vector<Vector2> shift;
+    std::vector<Scalar> div;
+    loops->shifts(a, cells, ps.kind.data(), 0.3 * p.eos.c0, shift, div);
+    return shift;
+}
+
 TEST(WcsphScheme, ShiftingKeepsTheSurfaceRowsInTheWater) {
     const generation::TankSpec t = coarseTank();
     ParticleSet ps = generation::generateTank(t);
@@ -183,15 +197,7 @@ TEST(WcsphScheme, ShiftingKeepsTheSurfaceRowsInTheWater) {
     p.shifting.active = true;
     auto secondRowLift = [&](double band) {
         p.shifting.surfaceBand = band;
-        const auto loops = solvers::makePairLoops(p);
-        CellList cells(p.lo, p.hi, loops->support() + p.skin * p.h);
-        cells.build(ps.position);
-        ps.permute(cells.order());
-        PairArrays a;
-        a.pack(ps);
-        std::vector<Vector2> shift;
-        std::vector<Scalar> div;
-        loops->shifts(a, cells, ps.kind.data(), 0.3 * p.eos.c0, shift, div);
+        const std::vector<Vector2> shift = shiftsOf(p, ps);
         double topY = -1e9;
         for (std::size_t i = 0; i < ps.size(); ++i) {
             if (ps.kind[i] == ParticleKind::fluid) {
@@ -236,16 +242,8 @@ TEST(WcsphScheme, ShiftingWallBandLeavesTheBulkAlone) {
     p.shifting.surfaceBand = 0;
     auto moved = [&](double wallBand, double& near, double& far) {
         p.shifting.wallBand = wallBand;
-        const auto loops = solvers::makePairLoops(p);
-        CellList cells(p.lo, p.hi, loops->support() + p.skin * p.h);
-        cells.build(ps.position);
         ParticleSet q = ps;
-        q.permute(cells.order());
-        PairArrays a;
-        a.pack(q);
-        std::vector<Vector2> shift;
-        std::vector<Scalar> div;
-        loops->shifts(a, cells, q.kind.data(), 0.3 * p.eos.c0, shift, div);
+        const std::vector<Vector2> shift = shiftsOf(p, q);
         near = far = 0;
         for (std::size_t i = 0; i < q.size(); ++i) {
             if (q.kind[i] != ParticleKind::fluid) {
