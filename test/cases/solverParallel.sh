@@ -167,12 +167,15 @@ solve "$ch"
 sameParticles "$ch" "$chp" 0.02 || fail "channel: 2 processes differ from the serial run"
 echo "ok: the short channel on 2 processes bitwise the serial run"
 
-# Particle shifting (sun2017 with the density correction: three more pair passes, which
-# read the neighbours' shifts) on 3 processes against the serial run.
+# Particle shifting of the whole water (sun2017 with the density correction: three more
+# pair passes, which read the neighbours' shifts; wallBand 0, where the tutorial and so the
+# runs above shift the bed row only) on 3 processes against the serial run.
 shs="$tmpDir/shiftSerial"
 cp -r "$fresh" "$shs"
-sed -i -E '/^shifting/,/^}/ s/^([[:space:]]*type[[:space:]]+)none;/\1sun2017;/' "$shs/system/sphSchemes"
+sed -i -E '/^shifting/,/^}/ { s/^([[:space:]]*type[[:space:]]+)none;/\1sun2017;/; s/^([[:space:]]*wallBand[[:space:]]+)[^;]*;/\10;/ }' \
+    "$shs/system/sphSchemes"
 grep -Eq '^[[:space:]]*type[[:space:]]+sun2017;' "$shs/system/sphSchemes" || fail "shifting: not switched on"
+if grep -E '^[[:space:]]*wallBand[[:space:]]' "$shs/system/sphSchemes" | grep -Evq 'wallBand[[:space:]]+0;'; then fail "shifting: wallBand not 0"; fi
 shp="$tmpDir/shiftParallel"
 cp -r "$shs" "$shp"
 solve "$shs"
