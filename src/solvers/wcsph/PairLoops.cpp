@@ -69,15 +69,37 @@ public:
         // With a wall band, pass 2 reads the sums of the band and of the particles within
         // the surface band of it only: the rest of the water is skipped (1 % margin on the
         // triangle inequality), as long as that reach lies within the support.
-        const Scalar reach = (shifting_.wallBand + shifting_.surfaceBand) * dx_ * 1.01;
-        const Scalar sumBand2 =
-            shifting_.wallBand > 0 && reach * reach <= K_.support2() ? reach * reach : 0.0;
-        const ParticleShifting<Kernel> sums{a,      cells, kind, K_, shifting_.antiClumping,
-                                            1.0 / K_.W(dx_ * dx_), shiftSums_.data(),
-                                            sumBand2};
+        const Scalar reachDistance = (shifting_.wallBand + shifting_.surfaceBand) * dx_ * 1.01;
+        const Scalar sumBand2 = shifting_.wallBand > 0 && reachDistance * reachDistance <= K_.support2()
+                                    ? reachDistance * reachDistance
+                                    : 0.0;
+        const bool wallBand = shifting_.wallBand > 0;
+        const Scalar wallBand2 = shifting_.wallBand * dx_ * shifting_.wallBand * dx_;
+        const Scalar band = shifting_.surfaceBand * dx_;
+        if (wallBand) {
+            countBefore(kind, a.size(), [](ParticleKind k) { return k == ParticleKind::wall; },
+                        wallBefore_);
+            wallDistance2_.resize(a.size());
+            wallDistanceLoop_(WallDistances{a, cells, kind, wallBefore_.data(), wallDistance2_.data()},
+                              n);
+            bandBefore_.resize(a.size() + 1);
+            bandBefore_[0] = 0;
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                bandBefore_[i + 1] = bandBefore_[i] + (wallDistance2_[i] < wallBand2 ? 1u : 0u);
+            }
+        }
+        const BandReach reach{a,         cells,    kind, wallDistance2_.data(), bandBefore_.data(),
+                              wallBand2, sumBand2, band * band};
+        const ParticleShifting<Kernel> sums{a,
+                                            cells,
+                                            kind,
+                                            K_,
+                                            shifting_.antiClumping,
+                                            1.0 / K_.W(dx_ * dx_),
+                                            shiftSums_.data(),
+                                            sumBand2 > 0 ? &reach : nullptr};
         shiftSumLoop_(sums, n);
         const Scalar Ma = maxSpeed / c0_;
-        const Scalar band = shifting_.surfaceBand * dx_;
         const SurfaceBandShift body{a,
                                     cells,
                                     kind,
@@ -87,7 +109,8 @@ public:
                                     shifting_.maxShift * dx_,
                                     band * band,
                                     shift.data(),
-                                    shifting_.wallBand * dx_ * shifting_.wallBand * dx_};
+                                    wallBand2,
+                                    wallDistance2_.data()};
         shiftBand_(body, n);
         if (!shifting_.correctDensity) {
             divergence.clear();
@@ -100,6 +123,7 @@ public:
             shiftX_[i] = shift[i].x();
             shiftY_[i] = shift[i].y();
         }
+        countShiftedBefore(shiftX_.data(), shiftY_.data(), a.size(), shiftedBefore_);
         divergence.resize(a.size());
         const ShiftDivergence<Kernel> div{a,
                                           cells,
@@ -108,7 +132,8 @@ public:
                                           shiftX_.data(),
                                           shiftY_.data(),
                                           shifting_.maxVolumeChange,
-                                          divergence.data()};
+                                          divergence.data(),
+                                          shiftedBefore_.data()};
         shiftDiv_(div, n);
     }
 
@@ -170,12 +195,15 @@ private:
     sph::ShiftingParams shifting_;
     Scalar h_, c0_, dx_;
     bool compacted_; ///< the float force loop packs the neighbours first (CompactedCandidates.hpp)
+    sph::NeighbourLoop<WallDistances> wallDistanceLoop_;
     sph::NeighbourLoop<ParticleShifting<Kernel>> shiftSumLoop_;
     sph::NeighbourLoop<SurfaceBandShift> shiftBand_;
     sph::NeighbourLoop<ShiftDivergence<Kernel>> shiftDiv_;
     /// Scratch of the shifting passes (per particle, reused between steps).
     mutable std::vector<sph::ShiftingSums<Scalar>> shiftSums_;
     mutable std::vector<double> shiftX_, shiftY_;
+    mutable std::vector<std::uint32_t> wallBefore_, bandBefore_, shiftedBefore_; ///< countBefore
+    mutable std::vector<double> wallDistance2_; ///< nearestWall2 of the fluid particles
 };
 
 template <class Kernel> std::unique_ptr<PairLoops> makeLoops(const SchemeParams& params) {

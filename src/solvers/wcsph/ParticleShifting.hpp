@@ -13,30 +13,139 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
+#include <vector>
 #include <type_traits>
 
 namespace wcsph::solvers {
 
-/// Whether a wall particle lies closer than sqrt(r2) to particle i (r2 at most the support's
-/// square: the scan covers the cell rows of the support only).
-inline bool wallWithin(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
-                       std::ptrdiff_t i, Scalar r2) {
+/// Particles of one kind before each index (n + 1 entries): how many of them an index range
+/// [b, e) holds is before[e] - before[b], so a scan can skip a range that holds none.
+inline void countBefore(const ParticleKind* kind, std::size_t n, bool (*counts)(ParticleKind),
+                        std::vector<std::uint32_t>& before) {
+    before.resize(n + 1);
+    before[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        before[i + 1] = before[i] + (counts(kind[i]) ? 1u : 0u);
+    }
+}
+
+/// Particles with a non-zero shift (dx, dy) before each index (n + 1 entries): what
+/// ShiftDivergence::shiftedBefore reads.
+inline void countShiftedBefore(const double* dx, const double* dy, std::size_t n,
+                               std::vector<std::uint32_t>& before) {
+    before.resize(n + 1);
+    before[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        before[i + 1] = before[i] + (dx[i] != 0 || dy[i] != 0 ? 1u : 0u);
+    }
+}
+
+/// The squared distance from particle i to the nearest wall particle in the cell rows of its
+/// support (+infinity when they hold none: the rows are checked against wallBefore first,
+/// so the water above the bed's cell rows costs three lookups). T: double or a vector of
+/// doubles (a wall particle is one with volFluid = 0; the minimum is exact either way).
+template <class T>
+[[gnu::always_inline]] inline double nearestWall2(const PairArrays& a, const CellList& cells,
+                                                  const std::uint32_t* wallBefore,
+                                                  std::ptrdiff_t i) {
+    namespace simd = kernels::simd;
+    constexpr double inf = std::numeric_limits<double>::infinity();
     const double xi = a.x[i], yi = a.y[i];
     std::uint32_t rb[3], re[3];
     cells.rowRanges(Vector2(xi, yi), rb, re);
+    bool any = false;
     for (int row = 0; row < 3; ++row) {
-        for (std::uint32_t j = rb[row]; j < re[row]; ++j) {
-            if (kind[j] != ParticleKind::wall) {
-                continue;
+        any = any || wallBefore[re[row]] != wallBefore[rb[row]];
+    }
+    if (!any) {
+        return inf;
+    }
+    const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+    const double* volFluid = a.volFluid.data();
+    T best = T{} + inf;
+    sph::forEachCandidate<T, false>(
+        cells, Vector2(xi, yi), xi, yi, pos, inf,
+        [&](std::uint32_t j, T, T, T r2, auto in) __attribute__((always_inline)) {
+            if constexpr (std::is_arithmetic_v<T>) {
+                if (volFluid[j] == 0 && r2 < best) {
+                    best = r2;
+                }
+            } else {
+                const auto wall = in & (simd::load<T>(volFluid + j) == 0);
+                best = wall & (r2 < best) ? r2 : best;
             }
-            const double rx = xi - a.x[j], ry = yi - a.y[j];
-            if (rx * rx + ry * ry < r2) {
-                return true;
-            }
+        });
+    return simd::foldLanes(best, [](double p, double q) { return p < q ? p : q; });
+}
+
+/// Pass 0 (with a wall band): every fluid particle's squared distance to its nearest wall
+/// particle (nearestWall2; +infinity for the others), which pass 1 and pass 2 read.
+struct WallDistances {
+    using Result = sph::NoResult;
+    static constexpr bool hasScalar = true;
+    static constexpr std::ptrdiff_t blockSize = 128;
+
+    const PairArrays& a;
+    const CellList& cells;
+    const ParticleKind* kind;
+    const std::uint32_t* wallBefore; ///< wall particles before each index (countBefore)
+    Scalar* wallDistance2;           ///< out [m2]
+
+    template <int W>
+    [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
+        using T = std::conditional_t<W == 1, double, kernels::simd::Vd<W>>;
+        for (std::ptrdiff_t i = i0; i < i1; ++i) {
+            wallDistance2[i] = kind[i] == ParticleKind::fluid
+                                   ? nearestWall2<T>(a, cells, wallBefore, i)
+                                   : std::numeric_limits<double>::infinity();
         }
     }
-    return false;
-}
+};
+
+/// The particles of a wall band whose sums pass 2 reads: the band itself, and the particles
+/// within the surface band of a band particle (nearSurface reads their kernel sum). The rest
+/// of the water gets no sums.
+struct BandReach {
+    const PairArrays& a;
+    const CellList& cells;
+    const ParticleKind* kind;
+    const Scalar* wallDistance2; ///< pass 0's
+    const std::uint32_t* bandBefore; ///< band particles before each index (countBefore)
+    Scalar wallBand2;    ///< (wallBand dx)^2
+    Scalar reach2;       ///< ((wallBand + surfaceBand) dx)^2 with a margin: a bound
+    Scalar surfaceBand2; ///< (surfaceBand dx)^2
+
+    bool inBand(std::size_t j) const { return wallDistance2[j] < wallBand2; }
+
+    bool operator()(std::ptrdiff_t i) const {
+        if (inBand(static_cast<std::size_t>(i))) {
+            return true;
+        }
+        if (!(wallDistance2[i] < reach2)) { // farther than any band particle's surface band
+            return false;
+        }
+        const double xi = a.x[i], yi = a.y[i];
+        std::uint32_t rb[3], re[3];
+        cells.rowRanges(Vector2(xi, yi), rb, re);
+        for (int row = 0; row < 3; ++row) {
+            if (bandBefore[re[row]] == bandBefore[rb[row]]) {
+                continue;
+            }
+            for (std::uint32_t j = rb[row]; j < re[row]; ++j) {
+                if (kind[j] != ParticleKind::fluid || !inBand(j)) {
+                    continue;
+                }
+                // j's nearSurface tests xj - xi: the same square, the negation is exact
+                const double rx = a.x[j] - xi, ry = a.y[j] - yi;
+                if (rx * rx + ry * ry < surfaceBand2) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+};
 
 /// Pass 1: the sums of every fluid particle over its neighbour candidates; 'gamma' holds the
 /// whole kernel sum (the particle's own W(0) V_i included). Other particles get gamma = 1:
@@ -53,9 +162,9 @@ template <class Kernel> struct ParticleShifting {
     Scalar R;        ///< anti-clumping coefficient
     Scalar invWdx;   ///< 1 / W(dx)
     sph::ShiftingSums<Scalar>* sums; ///< out
-    /// > 0: only particles with a wall closer than sqrt(sumBand2) get sums (the wall band
-    /// plus the surface band: what pass 2 reads); the others get gamma = 1. 0: all.
-    Scalar sumBand2 = 0;
+    /// With a wall band whose reach lies within the support (else null: every fluid
+    /// particle gets sums): which particles pass 2 reads; the others get gamma = 1.
+    const BandReach* reach = nullptr;
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
@@ -66,8 +175,12 @@ template <class Kernel> struct ParticleShifting {
         const double* V = a.vol.data();
         const Scalar selfW0 = Kl.W(0.0);
         for (std::ptrdiff_t i = i0; i < i1; ++i) {
-            if (kind[i] != ParticleKind::fluid ||
-                (sumBand2 > 0 && !wallWithin(a, cells, kind, i, sumBand2))) {
+            if (kind[i] != ParticleKind::fluid) {
+                sums[i] = sph::ShiftingSums<Scalar>{};
+                sums[i].gamma = 1;
+                continue;
+            }
+            if (reach != nullptr && !(*reach)(i)) {
                 sums[i] = sph::ShiftingSums<Scalar>{};
                 sums[i].gamma = 1;
                 continue;
@@ -110,6 +223,7 @@ struct SurfaceBandShift {
     Scalar band2;    ///< (surfaceBand dx)^2 [m2]
     Vector2* shift;  ///< out
     Scalar wallBand2 = 0; ///< (wallBand dx)^2 [m2]; 0: every fluid particle shifts
+    const Scalar* wallDistance2 = nullptr; ///< with wallBand2 > 0: pass 1's nearestWall2
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
@@ -125,7 +239,7 @@ struct SurfaceBandShift {
     }
 
     /// A wall particle closer than the wall band (within the cell rows of the support).
-    bool nearWall(std::ptrdiff_t i) const { return wallWithin(a, cells, kind, i, wallBand2); }
+    bool nearWall(std::ptrdiff_t i) const { return wallDistance2[i] < wallBand2; }
 
     bool nearSurface(std::ptrdiff_t i) const {
         const double xi = a.x[i], yi = a.y[i];
@@ -170,6 +284,8 @@ template <class Kernel> struct ShiftDivergence {
     const double* dy; ///< shift y [m]
     Scalar maxDiv;    ///< |div_i| is clamped to this (ShiftingParams::maxVolumeChange)
     Scalar* div;      ///< out: div_i (dimensionless), 0 for all but fluid particles
+    /// Shifted particles (a non-zero shift) before each index (countBefore).
+    const std::uint32_t* shiftedBefore;
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
@@ -184,6 +300,15 @@ template <class Kernel> struct ShiftDivergence {
                 continue;
             }
             const double xi = a.x[i], yi = a.y[i];
+            // A particle that does not shift, among neighbours that do not either, keeps
+            // its volume: every term is (0 - 0) . grad W = +-0. With a wall band that is
+            // most of the water, so the rows and then the vectors of candidates that hold
+            // no shift are skipped; the result is the same but for the sign of a zero,
+            // which rho (1 - div) does not see.
+            if (dx[i] == 0 && dy[i] == 0) {
+                div[i] = std::clamp(stillDivergence(Kl, xi, yi), -maxDiv, maxDiv);
+                continue;
+            }
             const T dxi = T{} + dx[i], dyi = T{} + dy[i];
             T s{};
             sph::forEachCandidate<T, true>(
@@ -196,6 +321,33 @@ template <class Kernel> struct ShiftDivergence {
                 });
             div[i] = std::clamp(simd::sum(s), -maxDiv, maxDiv);
         }
+    }
+
+    /// div_i of a particle that does not shift: only its shifted neighbours give terms
+    /// (dr_j . grad_i W_ij V_j), so a scalar loop over them replaces the vector loop over
+    /// every candidate. With a wall band that is most of the water, and the rows that hold no
+    /// shifted particle (shiftedBefore) are not even scanned.
+    double stillDivergence(const Kernel& Kl, double xi, double yi) const {
+        std::uint32_t rb[3], re[3];
+        cells.rowRanges(Vector2(xi, yi), rb, re);
+        const double s2 = Kl.support2();
+        double s = 0;
+        for (int row = 0; row < 3; ++row) {
+            if (shiftedBefore[re[row]] == shiftedBefore[rb[row]]) {
+                continue;
+            }
+            for (std::uint32_t j = rb[row]; j < re[row]; ++j) {
+                if (dx[j] == 0 && dy[j] == 0) {
+                    continue;
+                }
+                const double rx = xi - a.x[j], ry = yi - a.y[j];
+                const double r2 = rx * rx + ry * ry;
+                if (r2 < s2 && r2 > 0) {
+                    s += (dx[j] * rx + dy[j] * ry) * (Kl.FIn(r2) * a.vol[j]);
+                }
+            }
+        }
+        return s;
     }
 };
 

@@ -295,6 +295,7 @@ TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
     const std::size_t n = ps.size();
     std::vector<double> dx(n + PairArrays::padding, 0.0), dy(n + PairArrays::padding, 0.0);
     std::vector<Scalar> div(n);
+    std::vector<std::uint32_t> shiftedBefore;
     const sph::NeighbourLoop<solvers::ShiftDivergence<kernels::RenormalisedGaussian>> loop;
     auto run = [&](auto field) {
         for (std::size_t i = 0; i < n; ++i) {
@@ -303,8 +304,10 @@ TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
             dx[i] = d.x();
             dy[i] = d.y();
         }
+        solvers::countShiftedBefore(dx.data(), dy.data(), n, shiftedBefore);
         const solvers::ShiftDivergence<kernels::RenormalisedGaussian> body{
-            a, cells, ps.kind.data(), K, dx.data(), dy.data(), 1.0, div.data()};
+            a, cells, ps.kind.data(), K, dx.data(), dy.data(), 1.0, div.data(),
+            shiftedBefore.data()};
         loop(body, static_cast<std::ptrdiff_t>(n));
     };
     const double e = 1e-3;
@@ -335,6 +338,36 @@ TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
         }
     }
     EXPECT_GT(inside, 10);
+
+    // Only the bed row shifts (a wall band): the particles that do not shift take the
+    // shortcut over their shifted neighbours alone; every particle's divergence must still
+    // be the sum over all of its neighbours, summed here pair by pair over the whole tank.
+    run([&](const Vector2& r) {
+        return r.y() < t.dx ? Vector2(0.3 * e * t.dx * std::sin(40 * r.x()), 0.2 * e * t.dx)
+                            : Vector2::Zero();
+    });
+    int still = 0, reached = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (ps.kind[i] != ParticleKind::fluid) {
+            continue;
+        }
+        double s = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            const Vector2 rij = ps.position[i] - ps.position[j];
+            const double r2 = rij.squaredNorm();
+            if (j == i || r2 >= K.support2()) {
+                continue;
+            }
+            s += ((dx[j] - dx[i]) * rij.x() + (dy[j] - dy[i]) * rij.y()) * K.F(r2) * a.vol[j];
+        }
+        EXPECT_NEAR(div[i], s, 1e-12 + 1e-9 * std::abs(s)) << "particle " << i;
+        if (dx[i] == 0 && dy[i] == 0) {
+            ++still;
+            reached += s != 0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(still, 100);
+    EXPECT_GT(reached, 20); // still particles with shifted neighbours: the shortcut's sums
 }
 
 namespace {
