@@ -77,11 +77,9 @@ public:
         const Scalar wallBand2 = shifting_.wallBand * dx_ * shifting_.wallBand * dx_;
         const Scalar band = shifting_.surfaceBand * dx_;
         if (wallBand) {
-            countBefore(kind, a.size(), [](ParticleKind k) { return k == ParticleKind::wall; },
-                        wallBefore_);
+            walls_.build(a, a.size(), [&](std::size_t i) { return kind[i] == ParticleKind::wall; });
             wallDistance2_.resize(a.size());
-            wallDistanceLoop_(WallDistances{a, cells, kind, wallBefore_.data(), wallDistance2_.data()},
-                              n);
+            wallDistanceLoop_(WallDistances{a, cells, kind, walls_, wallDistance2_.data()}, n);
             bandBefore_.resize(a.size() + 1);
             bandBefore_[0] = 0;
             for (std::size_t i = 0; i < a.size(); ++i) {
@@ -123,7 +121,7 @@ public:
             shiftX_[i] = shift[i].x();
             shiftY_[i] = shift[i].y();
         }
-        countShiftedBefore(shiftX_.data(), shiftY_.data(), a.size(), shiftedBefore_);
+        shifted_.build(a, a.size(), [&](std::size_t i) { return shiftX_[i] != 0 || shiftY_[i] != 0; });
         divergence.resize(a.size());
         const ShiftDivergence<Kernel> div{a,
                                           cells,
@@ -133,7 +131,7 @@ public:
                                           shiftY_.data(),
                                           shifting_.maxVolumeChange,
                                           divergence.data(),
-                                          shiftedBefore_.data()};
+                                          shifted_};
         shiftDiv_(div, n);
     }
 
@@ -202,7 +200,8 @@ private:
     /// Scratch of the shifting passes (per particle, reused between steps).
     mutable std::vector<sph::ShiftingSums<Scalar>> shiftSums_;
     mutable std::vector<double> shiftX_, shiftY_;
-    mutable std::vector<std::uint32_t> wallBefore_, bandBefore_, shiftedBefore_; ///< countBefore
+    mutable CompactSubset walls_, shifted_;  ///< the wall and the shifted particles
+    mutable std::vector<std::uint32_t> bandBefore_; ///< band particles before each index
     mutable std::vector<double> wallDistance2_; ///< nearestWall2 of the fluid particles
 };
 

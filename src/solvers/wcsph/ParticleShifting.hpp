@@ -19,63 +19,66 @@
 
 namespace wcsph::solvers {
 
-/// Particles of one kind before each index (n + 1 entries): how many of them an index range
-/// [b, e) holds is before[e] - before[b], so a scan can skip a range that holds none.
-inline void countBefore(const ParticleKind* kind, std::size_t n, bool (*counts)(ParticleKind),
-                        std::vector<std::uint32_t>& before) {
-    before.resize(n + 1);
-    before[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        before[i + 1] = before[i] + (counts(kind[i]) ? 1u : 0u);
-    }
-}
+/// A subset of the particles, compacted in index order: their positions (padded for the
+/// vector loads) and, through before[i] (the members before index i, n + 1 entries), the
+/// members of any cell-list range [b, e) as the contiguous range [before[b], before[e]).
+/// The wall particles for the wall distances, the shifted ones for the divergence.
+struct CompactSubset {
+    static constexpr std::size_t padding = 8;
+    std::vector<std::uint32_t> before;
+    std::vector<std::uint32_t> index; ///< the members' particle indices, ascending
+    std::vector<double> x, y;         ///< their positions [m], padded with zeros
 
-/// Particles with a non-zero shift (dx, dy) before each index (n + 1 entries): what
-/// ShiftDivergence::shiftedBefore reads.
-inline void countShiftedBefore(const double* dx, const double* dy, std::size_t n,
-                               std::vector<std::uint32_t>& before) {
-    before.resize(n + 1);
-    before[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        before[i + 1] = before[i] + (dx[i] != 0 || dy[i] != 0 ? 1u : 0u);
+    template <class Member> void build(const PairArrays& a, std::size_t n, Member&& member) {
+        before.resize(n + 1);
+        index.clear();
+        before[0] = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (member(i)) {
+                index.push_back(static_cast<std::uint32_t>(i));
+            }
+            before[i + 1] = static_cast<std::uint32_t>(index.size());
+        }
+        x.assign(index.size() + padding, 0.0);
+        y.assign(index.size() + padding, 0.0);
+        for (std::size_t k = 0; k < index.size(); ++k) {
+            x[k] = a.x[index[k]];
+            y[k] = a.y[index[k]];
+        }
     }
-}
+};
 
 /// The squared distance from particle i to the nearest wall particle in the cell rows of its
-/// support (+infinity when they hold none: the rows are checked against wallBefore first,
-/// so the water above the bed's cell rows costs three lookups). T: double or a vector of
-/// doubles (a wall particle is one with volFluid = 0; the minimum is exact either way).
+/// support (+infinity when they hold none), over the compacted wall particles of those rows
+/// only. T: double or a vector of doubles; the minimum is exact either way.
 template <class T>
 [[gnu::always_inline]] inline double nearestWall2(const PairArrays& a, const CellList& cells,
-                                                  const std::uint32_t* wallBefore,
-                                                  std::ptrdiff_t i) {
+                                                  const CompactSubset& walls, std::ptrdiff_t i) {
     namespace simd = kernels::simd;
     constexpr double inf = std::numeric_limits<double>::infinity();
     const double xi = a.x[i], yi = a.y[i];
     std::uint32_t rb[3], re[3];
     cells.rowRanges(Vector2(xi, yi), rb, re);
-    bool any = false;
-    for (int row = 0; row < 3; ++row) {
-        any = any || wallBefore[re[row]] != wallBefore[rb[row]];
-    }
-    if (!any) {
-        return inf;
-    }
-    const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
-    const double* volFluid = a.volFluid.data();
     T best = T{} + inf;
-    sph::forEachCandidate<T, false>(
-        cells, Vector2(xi, yi), xi, yi, pos, inf,
-        [&](std::uint32_t j, T, T, T r2, auto in) __attribute__((always_inline)) {
-            if constexpr (std::is_arithmetic_v<T>) {
-                if (volFluid[j] == 0 && r2 < best) {
-                    best = r2;
-                }
-            } else {
-                const auto wall = in & (simd::load<T>(volFluid + j) == 0);
-                best = wall & (r2 < best) ? r2 : best;
+    for (int row = 0; row < 3; ++row) {
+        const std::uint32_t b = walls.before[rb[row]], e = walls.before[re[row]];
+        if constexpr (std::is_arithmetic_v<T>) {
+            for (std::uint32_t k = b; k < e; ++k) {
+                const double rx = xi - walls.x[k], ry = yi - walls.y[k];
+                best = std::min(best, rx * rx + ry * ry);
             }
-        });
+        } else {
+            constexpr int W = simd::lanes<T>;
+            const T lane = simd::laneNumbers<T>();
+            for (std::uint32_t k = b; k < e; k += W) {
+                const auto valid = lane < static_cast<double>(e - k);
+                const T rx = xi - simd::load<T>(walls.x.data() + k);
+                const T ry = yi - simd::load<T>(walls.y.data() + k);
+                const T r2 = rx * rx + ry * ry;
+                best = valid & (r2 < best) ? r2 : best;
+            }
+        }
+    }
     return simd::foldLanes(best, [](double p, double q) { return p < q ? p : q; });
 }
 
@@ -89,15 +92,15 @@ struct WallDistances {
     const PairArrays& a;
     const CellList& cells;
     const ParticleKind* kind;
-    const std::uint32_t* wallBefore; ///< wall particles before each index (countBefore)
-    Scalar* wallDistance2;           ///< out [m2]
+    const CompactSubset& walls; ///< the wall particles
+    Scalar* wallDistance2;      ///< out [m2]
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
         using T = std::conditional_t<W == 1, double, kernels::simd::Vd<W>>;
         for (std::ptrdiff_t i = i0; i < i1; ++i) {
             wallDistance2[i] = kind[i] == ParticleKind::fluid
-                                   ? nearestWall2<T>(a, cells, wallBefore, i)
+                                   ? nearestWall2<T>(a, cells, walls, i)
                                    : std::numeric_limits<double>::infinity();
         }
     }
@@ -111,7 +114,7 @@ struct BandReach {
     const CellList& cells;
     const ParticleKind* kind;
     const Scalar* wallDistance2; ///< pass 0's
-    const std::uint32_t* bandBefore; ///< band particles before each index (countBefore)
+    const std::uint32_t* bandBefore; ///< band particles before each index
     Scalar wallBand2;    ///< (wallBand dx)^2
     Scalar reach2;       ///< ((wallBand + surfaceBand) dx)^2 with a margin: a bound
     Scalar surfaceBand2; ///< (surfaceBand dx)^2
@@ -284,8 +287,8 @@ template <class Kernel> struct ShiftDivergence {
     const double* dy; ///< shift y [m]
     Scalar maxDiv;    ///< |div_i| is clamped to this (ShiftingParams::maxVolumeChange)
     Scalar* div;      ///< out: div_i (dimensionless), 0 for all but fluid particles
-    /// Shifted particles (a non-zero shift) before each index (countBefore).
-    const std::uint32_t* shiftedBefore;
+    /// The particles with a non-zero shift (CompactSubset::build).
+    const CompactSubset& shifted;
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
@@ -324,25 +327,20 @@ template <class Kernel> struct ShiftDivergence {
     }
 
     /// div_i of a particle that does not shift: only its shifted neighbours give terms
-    /// (dr_j . grad_i W_ij V_j), so a scalar loop over them replaces the vector loop over
-    /// every candidate. With a wall band that is most of the water, and the rows that hold no
-    /// shifted particle (shiftedBefore) are not even scanned.
+    /// (dr_j . grad_i W_ij V_j), so a scalar loop over the shifted particles of its rows
+    /// (in index order) replaces the vector loop over every candidate. With a wall band that
+    /// is most of the water.
     double stillDivergence(const Kernel& Kl, double xi, double yi) const {
         std::uint32_t rb[3], re[3];
         cells.rowRanges(Vector2(xi, yi), rb, re);
         const double s2 = Kl.support2();
         double s = 0;
         for (int row = 0; row < 3; ++row) {
-            if (shiftedBefore[re[row]] == shiftedBefore[rb[row]]) {
-                continue;
-            }
-            for (std::uint32_t j = rb[row]; j < re[row]; ++j) {
-                if (dx[j] == 0 && dy[j] == 0) {
-                    continue;
-                }
-                const double rx = xi - a.x[j], ry = yi - a.y[j];
+            for (std::uint32_t k = shifted.before[rb[row]]; k < shifted.before[re[row]]; ++k) {
+                const double rx = xi - shifted.x[k], ry = yi - shifted.y[k];
                 const double r2 = rx * rx + ry * ry;
                 if (r2 < s2 && r2 > 0) {
+                    const std::uint32_t j = shifted.index[k];
                     s += (dx[j] * rx + dy[j] * ry) * (Kl.FIn(r2) * a.vol[j]);
                 }
             }

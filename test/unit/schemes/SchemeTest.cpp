@@ -295,7 +295,7 @@ TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
     const std::size_t n = ps.size();
     std::vector<double> dx(n + PairArrays::padding, 0.0), dy(n + PairArrays::padding, 0.0);
     std::vector<Scalar> div(n);
-    std::vector<std::uint32_t> shiftedBefore;
+    solvers::CompactSubset shifted;
     const sph::NeighbourLoop<solvers::ShiftDivergence<kernels::RenormalisedGaussian>> loop;
     auto run = [&](auto field) {
         for (std::size_t i = 0; i < n; ++i) {
@@ -304,10 +304,9 @@ TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
             dx[i] = d.x();
             dy[i] = d.y();
         }
-        solvers::countShiftedBefore(dx.data(), dy.data(), n, shiftedBefore);
+        shifted.build(a, n, [&](std::size_t i) { return dx[i] != 0 || dy[i] != 0; });
         const solvers::ShiftDivergence<kernels::RenormalisedGaussian> body{
-            a, cells, ps.kind.data(), K, dx.data(), dy.data(), 1.0, div.data(),
-            shiftedBefore.data()};
+            a, cells, ps.kind.data(), K, dx.data(), dy.data(), 1.0, div.data(), shifted};
         loop(body, static_cast<std::ptrdiff_t>(n));
     };
     const double e = 1e-3;
