@@ -120,14 +120,14 @@ check Fr3.00 Fr1Imposed 3
 grep -q unknownKey "$out" && fail "an unknown report key reached the table"
 # The estimate column: 5000 fluid particles, c0 10, dx 2 mm, template controlDict and
 # sphSchemes (flowThroughs endTime is not set here: the template's 16 s, CFL 0.2, shifting):
-# dt = 0.2 (4/3) 0.002 / 10 = 5.333e-5 s, 3e5 steps, 1.5e9 x shiftingCost / particleStepsPerThread
-# (etc/throughput).
+# dt = 0.2 (4/3) 0.002 / 10 = 5.333e-5 s, 3e5 steps, 1.5e9 x shiftingBandCost /
+# particleStepsPerThread (etc/throughput; the template shifts a wall band only).
 cp "$sweep/template/system/controlDict" "$sweep/template/system/sphSchemes" "$sweep/Fr3.00/" 2> /dev/null
 mkdir -p "$sweep/Fr3.00/system" && mv "$sweep/Fr3.00/controlDict" "$sweep/Fr3.00/sphSchemes" "$sweep/Fr3.00/system/"
 writeSweepSummary "$sweep/Fr3.00"
 est="$(cell Fr3.00 estimate)"
 awk -v e="$est" -v r="$(foamDictValue "$project/etc/throughput" particleStepsPerThread)" \
-    -v s="$(foamDictValue "$project/etc/throughput" shiftingCost)" \
+    -v s="$(foamDictValue "$project/etc/throughput" shiftingBandCost)" \
     'BEGIN { want = 5000 * 16 / (0.2 * 1.3333333 * 0.002 / 10) * s / r
              exit !(e > 0.999 * want - 1 && e < 1.001 * want + 1) }' ||
     fail "estimate $est s for Fr3.00"

@@ -19,6 +19,7 @@ cp "$project/etc/bashrc" "$project/etc/RunFunctions" "$tmpDir/project/etc/"
 cat > "$tmpDir/project/etc/throughput" <<'TP'
 particleStepsPerThread 1e6;   // round numbers for the test
 shiftingCost 1.5;
+shiftingBandCost 1.2;
 TP
 export WCSPH_PROJECT_DIR="$tmpDir/project"
 . "$WCSPH_PROJECT_DIR/etc/RunFunctions" || fail "sourcing RunFunctions"
@@ -108,6 +109,11 @@ sed -i '/^maxDeltaT/d' "$c/system/controlDict"
 echo "shifting { type sun2017; }" >> "$c/system/sphSchemes"
 expect "shifting" "$(wallTimeSeconds "$c")" "20 1000 26667 2e6 2 1.5"
 estimateWallTime "$c" | grep -q "particle shifting on" || fail "no shifting note"
+# On a wall band only, shiftingBandCost (1.2); wallBand 0 is the whole water again.
+sed -i 's/shifting { type sun2017; }/shifting { type sun2017; wallBand 1.5; }/' "$c/system/sphSchemes"
+expect "shifting wallBand" "$(wallTimeSeconds "$c")" "16 1000 26667 2e6 2 1.2"
+sed -i 's/wallBand 1.5;/wallBand 0;/' "$c/system/sphSchemes"
+expect "shifting wallBand 0" "$(wallTimeSeconds "$c")" "20 1000 26667 2e6 2 1.5"
 sed -i 's/sun2017/none/' "$c/system/sphSchemes"
 expect "shifting none" "$(wallTimeSeconds "$c")" "13 1000 26667 2e6 2 1"
 # Longer runs read in minutes, hours, days.
