@@ -42,6 +42,8 @@ Fr1Measured 1.96
 h1Measured 0.0102
 h2Measured 0.0240
 h2Belanger 0.02372
+h2VolumeDepth 0.0230
+h2PressureDepth 0.0236
 rollerLengthLevel 0.041
 rollerLengthVelocity 0.0408
 headLossRatioMeasured 0.085
@@ -106,6 +108,9 @@ check Fr2.00 Y 2.35294                    # 0.024 / 0.0102
 check Fr2.00 YBelanger 2.31659            # at the measured Fr1 = 1.96
 check Fr2.00 LrLevelOverH1 4.01961
 check Fr2.00 LrVelocityOverH1 4
+check Fr2.00 YVolume 2.2549                # 0.023 / 0.0102
+check Fr2.00 YPressure 2.31373             # 0.0236 / 0.0102
+check Fr4.00 YPressure nan                # no pressure depth in its report
 check Fr4.00 status "done"
 check Fr4.00 Fr1Measured nan
 check Fr4.00 YBelanger nan

@@ -128,7 +128,8 @@ const char* const requiredKeys[] = {
     "jumpLength", "profileRmsHager", "headLossRatioMeasured", "headLossRatioExactMeasured",
     "headLossRatioExactBelanger", "regime", "toeRms", "toeFrequency", "surfaceFluctuation",
     "densityNoiseSubcritical", "densityNoiseRoller", "minBedDistanceDx", "h1VolumeDepth",
-    "h2VolumeDepth", "h2VolumeError", "tailgateVelocityOverU2", "targetsPassed",
+    "h2VolumeDepth", "h2VolumeError", "h2PressureDepth", "h2PressureError",
+    "tailgateVelocityOverU2", "targetsPassed",
     "targetsTotal"};
 
 /// reportValues.dat as a map; fails the test on a line that is not exactly "key value" or
@@ -392,6 +393,9 @@ TEST(JumpSampleRun, latticeJumpPassesAndWritesItsFiles) {
     // The volume depths of a lattice are its depths (its particles fill dx^2 each).
     EXPECT_NEAR(std::stod(v.at("h2VolumeDepth")), 0.022, 1e-4);
     EXPECT_NEAR(std::stod(v.at("h1VolumeDepth")), 0.01, 1e-4);
+    // Its hydrostatic pressures (from the local depth) give the depth back as the pressure
+    // depth: SUM p V over the rows is the midpoint rule of rho0 g h^2 / 2.
+    EXPECT_NEAR(std::stod(v.at("h2PressureDepth")), 0.022, 1e-4);
     EXPECT_EQ(v.at("tailgateVelocityOverU2"), "nan"); // no uniform/buffers with one
     EXPECT_NEAR(std::stod(v.at("rollerLengthHager")), 0.01 * (-12 + 160 * std::tanh(1.88053 / 20)),
                 1e-6);

@@ -149,17 +149,30 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     // The depth the mass fills, SUM V / length over the same ranges: it is what the
     // hydrostatic pressure on the bed carries. A disordered, shifted particle field swells,
     // and its surface then reads above it (doc/jumpSample.md, "Volume depths").
-    Scalar vol1 = 0, vol2 = 0;
+    Scalar vol1 = 0, vol2 = 0, force2 = 0;
     for (const std::size_t i : window) {
         vol1 += samples[i].upstream.volumeDepth / static_cast<Scalar>(window.size());
         vol2 += samples[i].downstream.volumeDepth / static_cast<Scalar>(window.size());
+        force2 += samples[i].downstream.pressureForce / static_cast<Scalar>(window.size());
     }
+    // The depth whose hydrostatic force rho0 g h^2 / 2 is the tailwater's own pressure force
+    // SUM p V / length: what the momentum balance across the jump sees. A swollen column
+    // carries the weight of its mass over a taller height, so its pressure force lies
+    // between the hydrostatic forces of the volume depth and of the surface
+    // (doc/validation.md, "Longer: the drift settles, the swelling grows").
+    const Scalar pressureDepth2 =
+        force2 > 0 ? std::sqrt(2 * force2 / (s.rho0 * jp.g)) : std::numeric_limits<Scalar>::quiet_NaN();
     {
         r.value("h1 volume depth", vol1, "m", "SUM m/rho / length over the upstream range");
         r.value("h2 volume depth", vol2, "m", "SUM m/rho / length over the downstream range");
         r.value("h2 volume depth error", 100 * (vol2 / jp.h2 - 1), "%", "against Belanger");
         r.value("h2 surface above volume", jr.h2 - vol2, "m",
                 "downstream range: the swelling of a disordered particle field");
+        r.value("h2 pressure depth", pressureDepth2, "m",
+                "sqrt(2 SUM p V / length / (rho0 g)) downstream: the hydrostatic depth of the "
+                "tailwater's pressure force, window mean");
+        r.value("h2 pressure depth error", 100 * (pressureDepth2 / jp.h2 - 1), "%",
+                "against Belanger: the momentum balance, free of the swelling");
     }
     if (s.continuityDepth > 0) {
         r.value("h2 continuity h1 U1/U2", s.continuityDepth, "m",
@@ -469,6 +482,8 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     values.set("h1VolumeDepth", vol1);
     values.set("h2VolumeDepth", vol2);
     values.set("h2VolumeError", 100 * (vol2 / jp.h2 - 1));
+    values.set("h2PressureDepth", pressureDepth2);
+    values.set("h2PressureError", 100 * (pressureDepth2 / jp.h2 - 1));
     values.set("tailgateVelocityOverU2", tailgateU / s.U2);
 }
 
