@@ -123,4 +123,22 @@ JumpResult analyseJump(const std::vector<JumpSample>& window, const JumpParams& 
     return r;
 }
 
+JumpResult analyseJumpAuto(const std::vector<JumpSample>& window, JumpParams& params,
+                           bool& fellBack) {
+    fellBack = false;
+    JumpResult r = analyseJump(window, params);
+    if (!params.undular || !params.autoType || 2 * r.toeFound >= r.samples) {
+        return r;
+    }
+    JumpParams full = params;
+    full.undular = false;
+    JumpResult f = analyseJump(window, full);
+    if (f.toeFound <= r.toeFound) {
+        return r;
+    }
+    params = full;
+    fellBack = true;
+    return f;
+}
+
 } // namespace wcsph::sampling

@@ -37,6 +37,9 @@ struct JumpParams {
     Scalar smoothing = 0.01; ///< moving-average width of the feature searches [m]
     Scalar toeSearchFrom = 0; ///< x where the toe search starts [m]
     bool undular = false;    ///< undular jump: toe = first crest, report the wave train
+    /// The type was chosen from Fr1 (jump.type auto): an undular analysis that finds no
+    /// crest at most write times is redone as a full jump's (analyseJumpAuto).
+    bool autoType = false;
     Scalar crestProminence = 0.0005; ///< hysteresis of the crest search [m]
     Scalar rollerLevel = 0.95; ///< roller end at this fraction of the downstream depth
     Scalar jumpLevel = 0.99;   ///< jump end at this fraction of the downstream depth
@@ -87,5 +90,13 @@ struct JumpResult {
 
 /// Analyse the samples of the averaging window (in time order).
 JumpResult analyseJump(const std::vector<JumpSample>& window, const JumpParams& params);
+
+/// analyseJump, but with params.autoType an undular analysis whose first crest is missing at
+/// more than half of the write times is redone with the full jump's toe (the first rise to
+/// h1 + (h2 - h1)/2), when that finds more toes: a weak jump whose undulations the
+/// numerical dissipation has smoothed away still has a toe. 'params' becomes the analysis
+/// used; fellBack says whether it changed.
+JumpResult analyseJumpAuto(const std::vector<JumpSample>& window, JumpParams& params,
+                           bool& fellBack);
 
 } // namespace wcsph::sampling

@@ -203,6 +203,38 @@ TEST(JumpAnalysis, stationaryToeAndWashedOutJump) {
     EXPECT_FALSE(jumpToe(washed.front().profile, p));
 }
 
+// A weak jump (Fr1 = 1.5, auto gives undular below 1.7) whose surface rises smoothly, with
+// no crest: the undular analysis finds no toe; with autoType it falls back to the full
+// jump's first rise and finds it at every time, where the jump is. A real wave train keeps
+// its undular analysis.
+TEST(JumpAnalysis, autoTypeFallsBackToTheRiseWithoutACrest) {
+    JumpParams p = fullJumpParams();
+    p.U1 = 1.5 * std::sqrt(g * p.h1);
+    p.h2 = belanger(p.h1, froude(p.U1, p.h1, g));
+    p.undular = true;
+    p.crestProminence = 0.25 * (p.h2 - p.h1);
+    std::vector<JumpSample> smooth;
+    for (int k = 0; k < 6; ++k) {
+        smooth.push_back({Scalar(k), jumpProfile(p.h1, p.h2, 0.6, 0.03, 1e-4, k), 0, 0, 0});
+    }
+    const JumpResult undular = analyseJump(smooth, p);
+    EXPECT_EQ(undular.toeFound, 0u);
+    JumpParams fixed = p; // jump.type undular: no fallback
+    bool fellBack = true;
+    const JumpResult kept = analyseJumpAuto(smooth, fixed, fellBack);
+    EXPECT_FALSE(fellBack);
+    EXPECT_TRUE(fixed.undular);
+    EXPECT_EQ(kept.toeFound, 0u);
+    JumpParams autoP = p;
+    autoP.autoType = true;
+    const JumpResult r = analyseJumpAuto(smooth, autoP, fellBack);
+    EXPECT_TRUE(fellBack);
+    EXPECT_FALSE(autoP.undular);
+    EXPECT_EQ(r.toeFound, smooth.size());
+    EXPECT_NEAR(r.toeMean, 0.6, 2e-3);
+    EXPECT_TRUE(std::isnan(r.crestX));
+}
+
 TEST(JumpAnalysis, undularWaveTrain) {
     JumpParams p = fullJumpParams();
     p.U1 = 0.36;
@@ -236,6 +268,14 @@ TEST(JumpAnalysis, undularWaveTrain) {
     EXPECT_NEAR(r.wavelengthTheory, 0.0758, 2e-4);
     EXPECT_NEAR(r.crestEstimate, p.h1 * std::pow(froude(p.U1, p.h1, g), 2), 1e-15);
     EXPECT_TRUE(std::isnan(r.rollerLength));
+    // With jump.type auto the wave train keeps its undular analysis.
+    JumpParams autoP = p;
+    autoP.autoType = true;
+    bool fellBack = true;
+    const JumpResult a2 = analyseJumpAuto(window, autoP, fellBack);
+    EXPECT_FALSE(fellBack);
+    EXPECT_TRUE(autoP.undular);
+    EXPECT_EQ(a2.crestX, r.crestX);
 }
 
 // ---- the dam break ----

@@ -45,6 +45,7 @@ struct JumpFiles {
     std::vector<Scalar> toe;    ///< toe at every sampled time (toe.dat)
     std::string meanSurface;    ///< meanSurface.dat
     std::string rollerProfile;  ///< rollerProfile.dat
+    bool undular = false;       ///< the toe is the first crest (else the first rise)
 };
 
 /// Conjugate depths, toe, discharges, the jump's structure (roller, jump length, Hager's

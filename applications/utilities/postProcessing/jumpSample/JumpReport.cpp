@@ -109,13 +109,17 @@ std::pair<Scalar, std::size_t> meanForce(const fs::path& caseDir, const std::str
 void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
                 const std::vector<std::size_t>& window, const fs::path& caseDir, Report& r,
                 ReportValues& values, JumpFiles& files) {
-    const sampling::JumpParams& jp = s.jump;
     std::vector<sampling::JumpSample> js;
     for (std::size_t i : window) {
         const Sampled& a = samples[i];
         js.push_back({a.t, a.profile, a.qIn, a.qUpstream, a.qOut});
     }
-    const sampling::JumpResult jr = sampling::analyseJump(js, jp);
+    sampling::JumpParams params = s.jump;
+    bool fellBack = false;
+    const std::size_t crestsFound = params.undular ? sampling::analyseJump(js, params).toeFound : 0;
+    const sampling::JumpResult jr = sampling::analyseJumpAuto(js, params, fellBack);
+    const sampling::JumpParams& jp = params; // the analysis used
+    files.undular = jp.undular;
     for (const Sampled& a : samples) {
         const auto toe = sampling::jumpToe(a.profile, jp);
         files.toe.push_back(toe ? *toe : nan);
@@ -131,8 +135,13 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     const Scalar q1 = jp.h1 * jp.U1;
 
     r.section("Case");
-    r.value("jump type", fr1, "Fr1", jp.undular ? "undular (toe = first crest)"
-                                                : "full (toe = first rise to h1 + (h2-h1)/2)");
+    r.value("jump type", fr1, "Fr1",
+            jp.undular ? "undular (toe = first crest)"
+            : fellBack ? "full (toe = first rise to h1 + (h2-h1)/2): auto gave undular below "
+                         "Fr1 = 1.7, but a first crest was found at " +
+                             std::to_string(crestsFound) + " of " + std::to_string(jr.samples) +
+                             " times"
+                       : "full (toe = first rise to h1 + (h2-h1)/2)");
     r.value("dx", s.dx, "m", "particle spacing");
     r.value("resolution h1/dx", jp.h1 / s.dx, "", "particles per h1");
     r.value("averaging window", samples[window.back()].t - samples[window.front()].t, "s",

@@ -282,7 +282,7 @@ RunResult run(const SampleSettings& s, const RunOptions& o, std::ostream& log) {
         jumpReport(s, samples, window, o.caseDir, r, kv, files);
         writeSeries(out, result.outputDir / "toe.dat",
                     std::string("# Jump toe (") +
-                        (s.jump.undular ? "first crest" : "first rise to h1 + (h2 - h1)/2") +
+                        (files.undular ? "first crest" : "first rise to h1 + (h2 - h1)/2") +
                         "), nan where none\n# Time  x_toe [m]\n",
                     values, files.toe);
         out.add(result.outputDir / "meanSurface.dat", files.meanSurface);

@@ -422,6 +422,7 @@ SampleSettings parseSettings(const Dictionary& dict, const Dictionary& props,
         const std::string jt = jd.getChoiceOrDefault("type", {"auto", "undular", "full"}, "auto");
         // Undular below Fr1 = 1.7 (the Chow/USBR classification, doc/physics notes 6.1).
         j.undular = jt == "undular" || (jt == "auto" && fr1 < 1.7);
+        j.autoType = jt == "auto";
         j.toeSearchFrom = jd.getOrDefault<Scalar>(
             "toeSearchFrom", s.basin.gate ? s.basin.gateEnd + 2 * s.basin.opening : 0.0);
         j.crestProminence =
