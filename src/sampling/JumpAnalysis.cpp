@@ -124,9 +124,12 @@ JumpResult analyseJump(const std::vector<JumpSample>& window, const JumpParams& 
 }
 
 JumpResult analyseJumpAuto(const std::vector<JumpSample>& window, JumpParams& params,
-                           bool& fellBack) {
+                           bool& fellBack, std::size_t* undularToes) {
     fellBack = false;
     JumpResult r = analyseJump(window, params);
+    if (undularToes != nullptr) {
+        *undularToes = params.undular ? r.toeFound : 0;
+    }
     if (!params.undular || !params.autoType || 2 * r.toeFound >= r.samples) {
         return r;
     }

@@ -95,8 +95,9 @@ JumpResult analyseJump(const std::vector<JumpSample>& window, const JumpParams& 
 /// more than half of the write times is redone with the full jump's toe (the first rise to
 /// h1 + (h2 - h1)/2), when that finds more toes: a weak jump whose undulations the
 /// numerical dissipation has smoothed away still has a toe. 'params' becomes the analysis
-/// used; fellBack says whether it changed.
+/// used; fellBack says whether it changed; undularToes (if given) gets the times at which
+/// the undular analysis found its first crest.
 JumpResult analyseJumpAuto(const std::vector<JumpSample>& window, JumpParams& params,
-                           bool& fellBack);
+                           bool& fellBack, std::size_t* undularToes = nullptr);
 
 } // namespace wcsph::sampling

@@ -227,8 +227,10 @@ TEST(JumpAnalysis, autoTypeFallsBackToTheRiseWithoutACrest) {
     EXPECT_EQ(kept.toeFound, 0u);
     JumpParams autoP = p;
     autoP.autoType = true;
-    const JumpResult r = analyseJumpAuto(smooth, autoP, fellBack);
+    std::size_t crests = 99;
+    const JumpResult r = analyseJumpAuto(smooth, autoP, fellBack, &crests);
     EXPECT_TRUE(fellBack);
+    EXPECT_EQ(crests, 0u);
     EXPECT_FALSE(autoP.undular);
     EXPECT_EQ(r.toeFound, smooth.size());
     EXPECT_NEAR(r.toeMean, 0.6, 2e-3);
@@ -272,8 +274,10 @@ TEST(JumpAnalysis, undularWaveTrain) {
     JumpParams autoP = p;
     autoP.autoType = true;
     bool fellBack = true;
-    const JumpResult a2 = analyseJumpAuto(window, autoP, fellBack);
+    std::size_t crests = 0;
+    const JumpResult a2 = analyseJumpAuto(window, autoP, fellBack, &crests);
     EXPECT_FALSE(fellBack);
+    EXPECT_EQ(crests, 5u);
     EXPECT_TRUE(autoP.undular);
     EXPECT_EQ(a2.crestX, r.crestX);
 }

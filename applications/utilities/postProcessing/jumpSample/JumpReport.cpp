@@ -116,8 +116,8 @@ void jumpReport(const SampleSettings& s, const std::vector<Sampled>& samples,
     }
     sampling::JumpParams params = s.jump;
     bool fellBack = false;
-    const std::size_t crestsFound = params.undular ? sampling::analyseJump(js, params).toeFound : 0;
-    const sampling::JumpResult jr = sampling::analyseJumpAuto(js, params, fellBack);
+    std::size_t crestsFound = 0;
+    const sampling::JumpResult jr = sampling::analyseJumpAuto(js, params, fellBack, &crestsFound);
     const sampling::JumpParams& jp = params; // the analysis used
     files.undular = jp.undular;
     for (const Sampled& a : samples) {
