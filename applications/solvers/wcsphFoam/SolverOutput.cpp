@@ -150,6 +150,11 @@ void SolverOutput::printSetup() const {
                                                 : std::string()) +
                                            ")"
                                      : "")
+              << (sp.relaxation.active()
+                      ? ", density relaxation to the summation density (time " +
+                            showNumber(sp.relaxation.time) + " s, every " +
+                            showNumber(sp.relaxation.step()) + " s)"
+                      : "")
               << ", threads " << omp_get_max_threads() << "\n";
     if (open_.params().inflow.active) {
         std::cout << "    inflow buffer: U1 = " << open_.params().inflow.velocity
@@ -229,7 +234,7 @@ void SolverOutput::printSummary(const solvers::WcsphScheme& scheme) const {
     const auto& tm = scheme.timers();
     const double other =
         std::max(0.0, wall - tm.neighbours - tm.forces - tm.boundaries - tm.integration -
-                          tm.shifting - tm.exchange - ioSeconds_);
+                          tm.shifting - tm.relaxation - tm.exchange - ioSeconds_);
     auto share = [&](double t) {
         std::ostringstream o;
         o << std::fixed << std::setprecision(1) << (wall > 0 ? 100 * t / wall : 0) << " %";
@@ -248,6 +253,7 @@ void SolverOutput::printSummary(const solvers::WcsphScheme& scheme) const {
               << share(tm.walls) << ")"
               << ", integration " << share(tm.integration)
               << (settings_.scheme.shifting.active ? ", shifting " + share(tm.shifting) : "")
+              << (settings_.scheme.relaxation.active() ? ", density relaxation " + share(tm.relaxation) : "")
               << (processes_ > 1 ? ", exchange " + share(tm.exchange) : "")
               << ", I/O " << share(ioSeconds_)
               << ", other " << share(other) << "\n"

@@ -47,6 +47,27 @@ sph::ShiftingParams readShifting(const io::Dictionary& d) {
     return s;
 }
 
+/// sphSchemes densityRelaxation { time 0.05; period 0.001; edgeFull 0.005; edgeNone 0.03; }
+/// (solvers/wcsph/SchemeParams.hpp, DensityRelaxation); without it, or with time 0: off.
+solvers::DensityRelaxation readRelaxation(const io::Dictionary& d) {
+    d.checkKeys({"time", "period", "edgeFull", "edgeNone"});
+    solvers::DensityRelaxation r;
+    // From a hundredth of a second (a few hundred acoustic times h / c0 at h1/5) to a minute.
+    r.time = io::getInRangeOrDefault(d, "time", 0.0, 60.0, r.time);
+    if (r.time > 0 && r.time < 1e-3) {
+        throw d.error("time", io::showValue(r.time) + " s is below 0.001 s: the density would "
+                                                      "jump to the summation density within a "
+                                                      "few acoustic times (0 turns it off)");
+    }
+    r.period = io::getInRangeOrDefault(d, "period", 0.0, r.time, r.period);
+    r.edgeFull = io::getInRangeOrDefault(d, "edgeFull", 0.0, 0.5, r.edgeFull);
+    r.edgeNone = io::getInRangeOrDefault(d, "edgeNone", r.edgeFull, 1.0, r.edgeNone);
+    if (!(r.edgeNone > r.edgeFull)) {
+        throw d.error("edgeNone", "must be above edgeFull (" + io::showValue(r.edgeFull) + ")");
+    }
+    return r;
+}
+
 using io::getEnumOrDefault;
 using io::getInRangeOrDefault;
 using io::getPositive;
@@ -104,7 +125,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     const auto schemes = io::Dictionary::read(caseFile(caseDir, "system/sphSchemes"));
     schemes.checkKeys({"kernel", "hByDx", "cfl", "viscosity", "densityDiffusion", "walls",
                        "densityBand", "skin", "writeVTK", "wallCheckInterval",
-                       "fieldPrecision", "pairPrecision", "shifting"});
+                       "fieldPrecision", "pairPrecision", "shifting", "densityRelaxation"});
 
     solvers::SchemeParams& p = s.scheme;
     p.kernel = getEnumOrDefault<kernels::KernelType>(
@@ -176,6 +197,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
         {{"free", boundaries::WallSlip::freeSlip}, {"no", boundaries::WallSlip::noSlip}},
         boundaries::WallSlip::freeSlip);
     p.shifting = readShifting(schemes.subDictOrEmpty("shifting"));
+    p.relaxation = readRelaxation(schemes.subDictOrEmpty("densityRelaxation"));
 
     // CFL: controlDict maxCo or sphSchemes cfl (both given and different is an error).
     double cfl = 0.2;

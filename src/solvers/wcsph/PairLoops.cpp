@@ -3,6 +3,7 @@
 #include "boundaries/walls/GhostWalls.hpp"
 #include "core/Error.hpp"
 #include "solvers/wcsph/ParticleShifting.hpp"
+#include "solvers/wcsph/SummationDensity.hpp"
 #include "sph/neighbours/NeighbourLoop.hpp"
 
 #include <cstdlib>
@@ -43,7 +44,7 @@ public:
     explicit KernelPairLoops(const SchemeParams& p)
         : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip},
           shifting_(p.shifting), h_(p.h), c0_(p.eos.c0), dx_(p.dx),
-          compacted_(compactedFloatLoops()) {}
+          compacted_(compactedFloatLoops()), invLattice_(1.0 / latticeKernelSum(K_, p.dx)) {}
 
     ForceMax forces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                     sph::ParticleRates& rates) const override {
@@ -173,6 +174,15 @@ public:
         }
     }
 
+    void summationDensity(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                          std::vector<Scalar>& rhoSum, std::vector<Scalar>& edge) const override {
+        rhoSum.resize(a.size());
+        edge.resize(a.size());
+        const SummationDensity<Kernel> body{a,           cells,           kind,          K_,
+                                            invLattice_, h_ * dx_ * dx_, rhoSum.data(), edge.data()};
+        summation_(body, static_cast<std::ptrdiff_t>(a.size()));
+    }
+
     Scalar support() const override { return K_.support(); }
     Scalar support2() const override { return K_.support2(); }
 
@@ -197,6 +207,8 @@ private:
     sph::NeighbourLoop<ParticleShifting<Kernel>> shiftSumLoop_;
     sph::NeighbourLoop<SurfaceBandShift> shiftBand_;
     sph::NeighbourLoop<ShiftDivergence<Kernel>> shiftDiv_;
+    sph::NeighbourLoop<SummationDensity<Kernel>> summation_;
+    Scalar invLattice_; ///< 1 / latticeKernelSum
     /// Scratch of the shifting passes (per particle, reused between steps).
     mutable std::vector<sph::ShiftingSums<Scalar>> shiftSums_;
     mutable std::vector<double> shiftX_, shiftY_;

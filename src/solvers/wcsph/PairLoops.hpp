@@ -48,6 +48,11 @@ public:
                             const std::vector<std::uint32_t>& walls,
                             const std::vector<int>& patchOfWall,
                             std::vector<PatchForce>& out) const = 0;
+    /// SummationDensity.hpp: rhoSum and edge of every particle (fluid; the others get rho
+    /// and 1) from the packed state 'a'.
+    virtual void summationDensity(const PairArrays& a, const CellList& cells,
+                                  const ParticleKind* kind, std::vector<Scalar>& rhoSum,
+                                  std::vector<Scalar>& edge) const = 0;
     /// The kernel's support radius [m] and its square (with the kernel's widening).
     virtual Scalar support() const = 0;
     virtual Scalar support2() const = 0;

@@ -14,6 +14,19 @@
 
 namespace wcsph::solvers {
 
+/// sphSchemes densityRelaxation: the density of every fluid particle whose kernel support
+/// is full relaxes towards its summation density (SummationDensity.hpp), so that a particle
+/// field looser than its volumes say loses pressure and closes up. Off by default.
+struct DensityRelaxation {
+    Scalar time = 0;       ///< relaxation time [s]; 0: off
+    Scalar period = 0;     ///< [s] between relaxations (each by period / time); 0: time / 50
+    Scalar edgeFull = 0.005; ///< SummationDensity's edge below this: the full relaxation
+    Scalar edgeNone = 0.03;  ///< ... above this: none (linear between; the third row
+                             ///< under a flat surface reads 0.017, the fourth 6e-4)
+    bool active() const { return time > 0; }
+    Scalar step() const { return period > 0 ? period : time / 50; }
+};
+
 struct SchemeParams {
     kernels::KernelType kernel = kernels::KernelType::renormalisedGaussian;
     Scalar dx = 0.001;           ///< particle spacing [m]
@@ -47,6 +60,7 @@ struct SchemeParams {
     bool singlePairs = true;
     /// sphSchemes shifting: particle shifting after the corrector (off by default).
     sph::ShiftingParams shifting;
+    DensityRelaxation relaxation;
     /// The exact signed distance to the walls (negative inside a solid) of a basin's
     /// geometry (constant/particleProperties solids); empty: the wall check measures
     /// against the ghosts' own wall points (StateCheck.hpp).
@@ -61,6 +75,7 @@ struct SchemeTimers {
     double walls = 0;      ///< the ghost-wall update alone (part of 'boundaries')
     double integration = 0;
     double shifting = 0;
+    double relaxation = 0; ///< sphSchemes densityRelaxation: the summation density pass
     double exchange = 0; ///< parallel runs: halo and migration messages, reductions
 };
 

@@ -97,6 +97,7 @@ void WcsphScheme::reduceTotals() {
 }
 
 Scalar WcsphScheme::stableDeltaT(Scalar time) {
+    time_ = time;
     if (exchange_) {
         const ScopedTimer timer(timers_.exchange);
         exchange_->beginStep(ps_);
@@ -132,6 +133,7 @@ void WcsphScheme::step(Scalar dt) {
     computeForces();     // rates at t^{n+1/2}
     corrector(dt);       // fluid and buffers from t^n to t^{n+1}
     shiftParticles();    // particle shifting, when sphSchemes asks for it
+    relaxDensity(dt);    // the density towards the summation density, when asked for
     transferBuffers();   // inlet -> fluid -> outlet: create, convert, remove
     ++steps_;
 }
@@ -323,6 +325,44 @@ void WcsphScheme::shiftParticles() {
                 ps_.rho[i] = r;
                 ps_.p[i] = sph::pressure(r, params_.eos);
             }
+        }
+    }
+}
+
+/// sphSchemes densityRelaxation (SummationDensity.hpp): once per period of simulated time,
+/// the density of each fluid particle whose support is full moves by period / time of the
+/// way to its summation density, with the pressure of it. Continuous in effect (the period
+/// is a fiftieth of the relaxation time by default, tens of steps) at a fraction of the cost
+/// of a pass every step; the periods are counted from t = 0, so a restart relaxes at the same
+/// times as an uninterrupted run. Particles near a free surface (a support that is not full)
+/// keep the continuity equation's density: their summation density misses the air's share.
+void WcsphScheme::relaxDensity(Scalar dt) {
+    const DensityRelaxation& r = params_.relaxation;
+    if (!r.active()) {
+        return;
+    }
+    const Scalar period = r.step();
+    if (std::floor((time_ + dt) / period) <= std::floor(time_ / period)) {
+        return;
+    }
+    if (exchange_) {
+        const ScopedTimer timer(timers_.exchange);
+        exchange_->refreshHalo(ps_); // the neighbours at t^{n+1}, after the shift
+    }
+    const ScopedTimer timer(timers_.relaxation);
+    pairs_.pack(ps_);
+    loops_->summationDensity(pairs_, cells_, ps_.kind.data(), rhoSum_, edge_);
+    const Scalar beta = std::min<Scalar>(1, period / r.time);
+    const Scalar span = r.edgeNone - r.edgeFull;
+    for (std::size_t i = 0; i < ps_.size(); ++i) {
+        if (ps_.kind[i] != ParticleKind::fluid) {
+            continue;
+        }
+        const Scalar e = edge_[i];
+        const Scalar w = e <= r.edgeFull ? 1.0 : (e >= r.edgeNone ? 0.0 : (r.edgeNone - e) / span);
+        if (w > 0) {
+            ps_.rho[i] += w * beta * (rhoSum_[i] - ps_.rho[i]);
+            ps_.p[i] = sph::pressure(ps_.rho[i], params_.eos);
         }
     }
 }

@@ -97,6 +97,7 @@ private:
     void predictor(Scalar dt);
     void corrector(Scalar dt);
     void shiftParticles();
+    void relaxDensity(Scalar dt);
     void checkWallsNow(Scalar time);
     void transferBuffers();
     /// The tailgate: the outflow velocity from the fluid mass (collective in parallel runs).
@@ -125,6 +126,8 @@ private:
     std::uint64_t particleSteps_ = 0;
     std::uint64_t steps_ = 0;
     std::size_t nFluid_ = 0;
+    std::vector<Scalar> rhoSum_, edge_; ///< densityRelaxation: SummationDensity's output
+    Scalar time_ = 0; ///< the time of the step's start (stableDeltaT's)
     std::vector<Vector2> shift_; ///< particle shifting of the last step [m]
     std::vector<Scalar> shiftDivergence_; ///< div of shift_ (correctDensity), else empty
     Scalar minWallDistance_ = std::numeric_limits<Scalar>::infinity();

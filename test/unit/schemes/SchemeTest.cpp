@@ -3,6 +3,8 @@
 #include "particles/CellList.hpp"
 #include "solvers/wcsph/PairLoops.hpp"
 #include "solvers/wcsph/ParticleShifting.hpp"
+#include "solvers/wcsph/SummationDensity.hpp"
+#include "solvers/wcsph/SummationDensity.hpp"
 #include "solvers/wcsph/WcsphScheme.hpp"
 #include "sph/physics/FluidPair.hpp"
 
@@ -367,6 +369,164 @@ TEST(WcsphScheme, ShiftDivergenceOfKnownFields) {
     }
     EXPECT_GT(still, 100);
     EXPECT_GT(reached, 20); // still particles with shifted neighbours: the shortcut's sums
+}
+
+// SummationDensity (the input of sphSchemes densityRelaxation) on the hydrostatic tank's
+// lattice: inside the water the summation density is the particle's own density (the
+// kernel average of a density linear in depth), and the edge measure is zero; on the top
+// row 30 % of the support is air and the edge reads about 0.5, and on the fourth row down it
+// is below edgeFull. The same lattice stretched by 5 % reads a summation density 1.05^2
+// times lower, with the edge still zero inside: the measure sees the spacing, not the
+// volumes m / rho.
+TEST(WcsphScheme, SummationDensityOfALatticeAndOfAStretchedOne) {
+    const generation::TankSpec t = coarseTank();
+    const ParticleSet ps = generation::generateTank(t);
+    const solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+    const kernels::RenormalisedGaussian K(p.h);
+    const Scalar invS = 1.0 / solvers::latticeKernelSum(K, t.dx);
+    EXPECT_NEAR(invS, 1.0, 0.01); // the kernel is normalised: its lattice sum is near 1
+    const sph::NeighbourLoop<solvers::SummationDensity<kernels::RenormalisedGaussian>> loop;
+    for (const Scalar stretch : {1.0, 1.05}) {
+        ParticleSet q = ps;
+        for (auto& r : q.position) {
+            r *= stretch;
+        }
+        CellList cells(p.lo * stretch, p.hi * stretch, K.support() + p.skin * p.h);
+        cells.build(q.position);
+        q.permute(cells.order());
+        PairArrays a;
+        a.pack(q);
+        std::vector<Scalar> rhoSum(q.size(), -1), edge(q.size(), -1);
+        const solvers::SummationDensity<kernels::RenormalisedGaussian> body{
+            a, cells, q.kind.data(), K, invS, p.h * t.dx * t.dx, rhoSum.data(), edge.data()};
+        loop(body, static_cast<std::ptrdiff_t>(q.size()));
+        const Scalar L = stretch * t.dx; // the spacing
+        const Scalar yTop = stretch * (t.depth - 0.5 * t.dx);
+        int inside = 0, top = 0, fourth = 0;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const Vector2 r = q.position[i];
+            if (q.kind[i] != ParticleKind::fluid) {
+                EXPECT_EQ(rhoSum[i], q.rho[i]);
+                EXPECT_EQ(edge[i], 1.0);
+                continue;
+            }
+            if (!(r.x() > 4 * L && r.x() < stretch * t.length - 4 * L)) {
+                continue; // the side walls' ghosts
+            }
+            if (r.y() > 3.5 * L && r.y() < yTop - 3.9 * L) {
+                // Exact on the lattice itself; stretched, the lattice sum of W at 1.05 dx
+                // is the kernel's integral over (1.05 dx)^2 to 4e-5.
+                EXPECT_NEAR(rhoSum[i] * stretch * stretch / q.rho[i], 1.0,
+                            stretch == 1.0 ? 1e-9 : 1e-4)
+                    << "particle " << i;
+                EXPECT_LT(edge[i], 1e-9) << "particle " << i;
+                ++inside;
+            } else if (std::abs(r.y() - yTop) < 0.1 * L) {
+                EXPECT_GT(edge[i], 0.4) << "particle " << i;
+                EXPECT_LT(edge[i], 0.6) << "particle " << i;
+                // The top row sits dx/2 under the surface: erfc(0.375) / 2 = 30 % of its
+                // support is air.
+                EXPECT_NEAR(rhoSum[i] * stretch * stretch / q.rho[i], 0.71, 0.02) << "particle " << i;
+                ++top;
+            } else if (std::abs(r.y() - (yTop - 3 * L)) < 0.1 * L) {
+                EXPECT_LT(edge[i], solvers::DensityRelaxation{}.edgeFull) << "particle " << i;
+                ++fourth;
+            }
+        }
+        EXPECT_GT(inside, 5);
+        EXPECT_GT(top, 5);
+        EXPECT_GT(fourth, 5);
+    }
+}
+
+// densityRelaxation on the still tank: a lattice at rest is its own summation density, so
+// the relaxation leaves it at rest (the bounds of the test without it), and no particle
+// crosses a wall.
+TEST(WcsphScheme, CoarseHydrostaticTankWithDensityRelaxationStaysAtRest) {
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+    p.relaxation.time = 0.01;
+    p.relaxation.period = 0.001;
+    solvers::WcsphScheme scheme(p, ps);
+    double time = 0;
+    while (time < 0.5) {
+        const double dt = scheme.stableDeltaT(time);
+        scheme.step(dt);
+        time += dt;
+    }
+    scheme.checkWalls(time);
+    double sum2 = 0, pBottom = 0;
+    std::size_t n = 0;
+    int nBottom = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != ParticleKind::fluid) {
+            continue;
+        }
+        sum2 += ps.velocity[i].squaredNorm();
+        ++n;
+        if (ps.position[i].y() < t.dx) {
+            pBottom += ps.p[i] + 1000 * 9.81 * ps.position[i].y();
+            ++nBottom;
+        }
+    }
+    const double rms = std::sqrt(sum2 / n);
+    EXPECT_LT(rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << rms;
+    EXPECT_NEAR(pBottom / nBottom / (1000 * 9.81 * t.depth), 1.0, 0.05);
+}
+
+// A loose field: the tank's water spread 4 % apart in each direction at the start, its
+// densities left hydrostatic (as the continuity equation leaves a field that came apart).
+// Without relaxation it keeps the volume its spacing gives (the continuity equation sees no
+// compression); with it the density falls towards the summation density and the water
+// settles lower.
+TEST(WcsphScheme, DensityRelaxationClosesALooseParticleField) {
+    const generation::TankSpec t = coarseTank();
+    auto topAfter = [&](Scalar relaxationTime) {
+        ParticleSet ps = generation::generateTank(t);
+        std::vector<std::uint8_t> outside(ps.size(), 0);
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != ParticleKind::fluid) {
+                continue;
+            }
+            const Vector2 r = ps.position[i];
+            ps.position[i] = Vector2(0.5 * t.length + 1.04 * (r.x() - 0.5 * t.length), 1.04 * r.y());
+            const Scalar x = ps.position[i].x();
+            // The widened water's outer columns would lie in the side walls: dropped.
+            outside[i] = !(x > 0.5 * t.dx && x < t.length - 0.5 * t.dx);
+        }
+        ps.removeIf(outside);
+        solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+        p.relaxation.time = relaxationTime;
+        solvers::WcsphScheme scheme(p, ps);
+        double time = 0;
+        while (time < 0.3) {
+            const double dt = scheme.stableDeltaT(time);
+            scheme.step(dt);
+            time += dt;
+        }
+        scheme.checkWalls(time);
+        Scalar top = 0, sum = 0;
+        int n = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] == ParticleKind::fluid) {
+                top = std::max(top, ps.position[i].y());
+            }
+        }
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] == ParticleKind::fluid && ps.position[i].y() > top - 0.5 * t.dx) {
+                sum += ps.position[i].y();
+                ++n;
+            }
+        }
+        return sum / n; // the mean height of the top row
+    };
+    const Scalar loose = topAfter(0);
+    const Scalar relaxed = topAfter(0.02);
+    // 10 rows 4 % apart stand 0.4 dx above the lattice's; relaxed, most of that goes (the
+    // first build read 0.0496 m without and 0.0445 m with: the loose field also sank at the
+    // sides, where its outer columns were dropped).
+    EXPECT_GT(loose - relaxed, 0.2 * t.dx) << "top row without " << loose << ", with " << relaxed;
 }
 
 namespace {
