@@ -53,6 +53,30 @@ Vector2 totalMomentum(const ParticleSet& ps) {
     return m;
 }
 
+/// The still tank after a run: the RMS speed of the fluid [m/s] and the mean pressure of
+/// the lowest row extrapolated to the bed, over rho0 g H.
+struct TankRest {
+    double rms = 0;
+    double bedPressure = 0;
+};
+TankRest tankRest(const ParticleSet& ps, const generation::TankSpec& t) {
+    double sum2 = 0, pBottom = 0;
+    std::size_t n = 0;
+    int nBottom = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != ParticleKind::fluid) {
+            continue;
+        }
+        sum2 += ps.velocity[i].squaredNorm();
+        ++n;
+        if (ps.position[i].y() < t.dx) {
+            pBottom += ps.p[i] + 1000 * 9.81 * ps.position[i].y();
+            ++nBottom;
+        }
+    }
+    return {std::sqrt(sum2 / n), pBottom / nBottom / (1000 * 9.81 * t.depth)};
+}
+
 /// What the isolated patch's momentum did over 50 steps: |m(50) - m(0)| and the scale
 /// SUM m |u| it is compared with.
 struct MomentumDrift {
@@ -122,25 +146,9 @@ TEST(WcsphScheme, CoarseHydrostaticTankStaysAtRest) {
         scheme.step(dt);
         time += dt;
     }
-    double sum2 = 0;
-    std::size_t n = 0;
-    double pBottom = 0;
-    int nBottom = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] != ParticleKind::fluid) {
-            continue;
-        }
-        sum2 += ps.velocity[i].squaredNorm();
-        ++n;
-        if (ps.position[i].y() < t.dx) {
-            pBottom += ps.p[i] + 1000 * 9.81 * ps.position[i].y();
-            ++nBottom;
-        }
-    }
-    const double rms = std::sqrt(sum2 / n);
-    EXPECT_LT(rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << rms;
-    pBottom /= nBottom;
-    EXPECT_NEAR(pBottom / (1000 * 9.81 * t.depth), 1.0, 0.05);
+    const TankRest r = tankRest(ps, t);
+    EXPECT_LT(r.rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << r.rms;
+    EXPECT_NEAR(r.bedPressure, 1.0, 0.05);
 }
 
 // The same tank with particle shifting on (sph/physics/ShiftingPair.hpp): a lattice at
@@ -456,23 +464,9 @@ TEST(WcsphScheme, CoarseHydrostaticTankWithDensityRelaxationStaysAtRest) {
         time += dt;
     }
     scheme.checkWalls(time);
-    double sum2 = 0, pBottom = 0;
-    std::size_t n = 0;
-    int nBottom = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] != ParticleKind::fluid) {
-            continue;
-        }
-        sum2 += ps.velocity[i].squaredNorm();
-        ++n;
-        if (ps.position[i].y() < t.dx) {
-            pBottom += ps.p[i] + 1000 * 9.81 * ps.position[i].y();
-            ++nBottom;
-        }
-    }
-    const double rms = std::sqrt(sum2 / n);
-    EXPECT_LT(rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << rms;
-    EXPECT_NEAR(pBottom / nBottom / (1000 * 9.81 * t.depth), 1.0, 0.05);
+    const TankRest r = tankRest(ps, t);
+    EXPECT_LT(r.rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << r.rms;
+    EXPECT_NEAR(r.bedPressure, 1.0, 0.05);
 }
 
 // A loose field: the tank's water spread 4 % apart in each direction at the start, its
