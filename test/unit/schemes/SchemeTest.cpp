@@ -53,6 +53,17 @@ Vector2 totalMomentum(const ParticleSet& ps) {
     return m;
 }
 
+/// Steps 'scheme' from t = 0 until t >= end; returns the time reached.
+double runTo(solvers::WcsphScheme& scheme, double end) {
+    double time = 0;
+    while (time < end) {
+        const double dt = scheme.stableDeltaT(time);
+        scheme.step(dt);
+        time += dt;
+    }
+    return time;
+}
+
 /// The still tank after a run: the RMS speed of the fluid [m/s] and the mean pressure of
 /// the lowest row extrapolated to the bed, over rho0 g H.
 struct TankRest {
@@ -140,12 +151,7 @@ TEST(WcsphScheme, CoarseHydrostaticTankStaysAtRest) {
     const generation::Box box = generation::tankDomain(t);
     solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, box);
     solvers::WcsphScheme scheme(p, ps);
-    double time = 0;
-    while (time < 0.5) {
-        const double dt = scheme.stableDeltaT(time);
-        scheme.step(dt);
-        time += dt;
-    }
+    runTo(scheme, 0.5);
     const TankRest r = tankRest(ps, t);
     EXPECT_LT(r.rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << r.rms;
     EXPECT_NEAR(r.bedPressure, 1.0, 0.05);
@@ -159,12 +165,7 @@ TEST(WcsphScheme, CoarseHydrostaticTankWithShiftingStaysAtRest) {
     solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
     p.shifting.active = true;
     solvers::WcsphScheme scheme(p, ps);
-    double time = 0;
-    while (time < 0.5) {
-        const double dt = scheme.stableDeltaT(time);
-        scheme.step(dt);
-        time += dt;
-    }
+    const double time = runTo(scheme, 0.5);
     scheme.checkWalls(time);
     double sum2 = 0;
     std::size_t n = 0;
@@ -457,12 +458,7 @@ TEST(WcsphScheme, CoarseHydrostaticTankWithDensityRelaxationStaysAtRest) {
     p.relaxation.time = 0.01;
     p.relaxation.period = 0.001;
     solvers::WcsphScheme scheme(p, ps);
-    double time = 0;
-    while (time < 0.5) {
-        const double dt = scheme.stableDeltaT(time);
-        scheme.step(dt);
-        time += dt;
-    }
+    const double time = runTo(scheme, 0.5);
     scheme.checkWalls(time);
     const TankRest r = tankRest(ps, t);
     EXPECT_LT(r.rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << r.rms;
@@ -493,12 +489,7 @@ TEST(WcsphScheme, DensityRelaxationClosesALooseParticleField) {
         solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
         p.relaxation.time = relaxationTime;
         solvers::WcsphScheme scheme(p, ps);
-        double time = 0;
-        while (time < 0.3) {
-            const double dt = scheme.stableDeltaT(time);
-            scheme.step(dt);
-            time += dt;
-        }
+        const double time = runTo(scheme, 0.3);
         scheme.checkWalls(time);
         Scalar top = 0, sum = 0;
         int n = 0;
