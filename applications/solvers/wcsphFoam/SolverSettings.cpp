@@ -52,7 +52,8 @@ sph::ShiftingParams readShifting(const io::Dictionary& d) {
 solvers::DensityRelaxation readRelaxation(const io::Dictionary& d) {
     d.checkKeys({"time", "period", "edgeFull", "edgeNone"});
     solvers::DensityRelaxation r;
-    // From a hundredth of a second (a few hundred acoustic times h / c0 at h1/5) to a minute.
+    // At least a millisecond (three acoustic times h / c0 at h1/5; shorter would jump the
+    // density in a few pressure waves), at most a minute; 0 (the default) is off.
     r.time = io::getInRangeOrDefault(d, "time", 0.0, 60.0, r.time);
     if (r.time > 0 && r.time < 1e-3) {
         throw d.error("time", io::showValue(r.time) + " s is below 0.001 s: the density would "
