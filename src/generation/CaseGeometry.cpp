@@ -253,8 +253,24 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
         c.downstream.velocity = velocity(down, "velocity");
     }
     const Dictionary inflow = d.subDictOrEmpty("inflow");
-    inflow.checkKeys({"layers"});
+    inflow.checkKeys({"layers", "variableHeightFlowRate"});
     c.inflowLayers = layers(inflow, "layers");
+    if (inflow.found("variableHeightFlowRate")) {
+        if (!inflow.isDict("variableHeightFlowRate")) {
+            throw inflow.error("variableHeightFlowRate",
+                               "must be a dictionary: variableHeightFlowRate { } (the default "
+                               "band) or variableHeightFlowRate { band <m>; }");
+        }
+        const Dictionary& vh = inflow.subDict("variableHeightFlowRate");
+        vh.checkKeys({"band"});
+        // Ten spacings: the volume depth of a band moves by dx/10 per particle that enters
+        // or leaves it, small against the half row at which the rows change.
+        c.inflowLevelBand = vh.found("band") ? getGreaterThan(vh, "band", 0.0) : 10 * c.dx;
+        if (!(c.inflowLevelBand >= c.dx)) {
+            throw vh.error("band", "must be at least one spacing dx = " + str(c.dx) +
+                                       " m, found " + str(c.inflowLevelBand) + " m");
+        }
+    }
     const Dictionary outflow = d.subDictOrEmpty("outflow");
     outflow.checkKeys({"layers", "tailgate"});
     c.outflowLayers = layers(outflow, "layers");
@@ -303,6 +319,29 @@ void parseChannel(const Dictionary& d, CaseGeometry& in) {
     // Refused before Belanger's depth (which a subcritical Fr1 would make below h1).
     if (!gate) {
         checkSupercritical(up, in.upstreamGiven, c.upstream.depth, c.upstream.velocity, g);
+    }
+    if (c.inflowLevelBand > 0) {
+        const Dictionary& vh = inflow.subDict("variableHeightFlowRate");
+        if (!gate) {
+            throw inflow.error("variableHeightFlowRate",
+                               "is for a subcritical inflow (the reservoir upstream of a gate); "
+                               "this inflow is supercritical (Fr1 = " +
+                                   str(froudeNumber(c.upstream.velocity, c.upstream.depth, g)) +
+                                   "): nothing downstream sets its level, so it imposes both "
+                                   "its depth and its velocity");
+        }
+        const Scalar bandEnd = variableHeightBandStart(c) + c.inflowLevelBand;
+        if (!(bandEnd <= c.basin.gate->x)) {
+            throw vh.found("band")
+                ? vh.error("band", "the level band x = " + str(variableHeightBandStart(c)) +
+                                       " .. " + str(bandEnd) + " m reaches the gate at x = " +
+                                       str(c.basin.gate->x) + " m")
+                : inflow.error("variableHeightFlowRate",
+                               "its default band of 10 dx (x = " +
+                                   str(variableHeightBandStart(c)) + " .. " + str(bandEnd) +
+                                   " m) reaches the gate at x = " + str(c.basin.gate->x) +
+                                   " m; give a shorter band { band <m>; }");
+        }
     }
     // The supercritical state the jump starts from: the inflow, or the gate's jet.
     const FlowState& supercritical = gate ? c.jet : c.upstream;

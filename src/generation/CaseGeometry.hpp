@@ -51,6 +51,10 @@ struct CaseGeometry {
     std::vector<std::string> warnings;
 };
 
+/// Where the variable-height inflow's level band starts: one buffer length (inflowLayers dx)
+/// downstream of the buffer, past the columns it has just released.
+inline Scalar variableHeightBandStart(const ChannelSpec& c) { return c.inflowLayers * c.dx; }
+
 /// Hydraulics of a channel case, as printed and written to particleProperties.
 struct ChannelHydraulics {
     Scalar fr1 = 0;                ///< U1 / sqrt(g h1)

@@ -65,6 +65,10 @@ struct ChannelSpec {
     /// The outflow's tailgate (doc/jumpGenerate.md "Tailgate"): > 0 is its time scale [s],
     /// the outflow velocity then holds the fluid mass at its initial value; 0 = off (U2 fixed).
     Scalar tailgateTimeScale = 0;
+    /// The inflow's variable height (doc/jumpGenerate.md "Variable-height inflow"): > 0 is the
+    /// length [m] of the band downstream of the buffer whose water depth sets the inflow's
+    /// level, the discharge h1 U1 then imposed alone; 0 = off (depth and velocity imposed).
+    Scalar inflowLevelBand = 0;
     HydrostaticParams fluid;
     BasinSpec basin; ///< bed and structures; with a gate, 'upstream' is the reservoir
     /// With a gate: the jet state between the gate and jumpPosition (the contracted depth).

@@ -84,6 +84,10 @@ BufferState BufferState::read(const fs::path& file) {
     b.massOut = d.get<double>("massOut");
     b.outflowVelocity = d.getOrDefault<double>("outflowVelocity",
                                                std::numeric_limits<double>::quiet_NaN());
+    b.inflowDepth =
+        d.getOrDefault<double>("inflowDepth", std::numeric_limits<double>::quiet_NaN());
+    b.inflowVelocity =
+        d.getOrDefault<double>("inflowVelocity", std::numeric_limits<double>::quiet_NaN());
     return b;
 }
 
@@ -103,6 +107,10 @@ std::string BufferState::text() const {
     if (std::isfinite(outflowVelocity)) {
         s << "outflowVelocity " << outflowVelocity << "; // the tailgate's, now\n";
     }
+    if (std::isfinite(inflowDepth)) {
+        s << "inflowDepth " << inflowDepth << "; // the variable-height inflow's, now\n";
+        s << "inflowVelocity " << inflowVelocity << ";\n";
+    }
     return s.str();
 }
 
@@ -117,6 +125,10 @@ void BufferState::merge(const BufferState& o) {
     massOut += o.massOut;
     if (!std::isfinite(outflowVelocity)) {
         outflowVelocity = o.outflowVelocity;
+    }
+    if (!std::isfinite(inflowDepth)) {
+        inflowDepth = o.inflowDepth;
+        inflowVelocity = o.inflowVelocity;
     }
 }
 

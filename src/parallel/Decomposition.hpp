@@ -80,6 +80,10 @@ struct BufferState {
     double massIn = 0, massOut = 0;
     /// The tailgate's outflow velocity (the same on every processor); NaN without one.
     double outflowVelocity = std::numeric_limits<double>::quiet_NaN();
+    /// The variable-height inflow's depth and velocity (the same on every processor); NaN
+    /// without one.
+    double inflowDepth = std::numeric_limits<double>::quiet_NaN();
+    double inflowVelocity = std::numeric_limits<double>::quiet_NaN();
     /// Reads the file (InputError naming file and keyword on a missing entry).
     static BufferState read(const std::filesystem::path& file);
     /// The file's text (17 digits), for io::writeFileAtomic.

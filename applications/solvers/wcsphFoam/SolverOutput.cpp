@@ -68,6 +68,10 @@ std::string bufferDict(const boundaries::OpenBoundaries& open) {
     if (open.hasTailgate()) {
         s << "outflowVelocity " << open.outflowVelocity() << "; // the tailgate's, now\n";
     }
+    if (open.hasVariableInflow()) {
+        s << "inflowDepth " << open.inflowDepth() << "; // the variable-height inflow's, now\n";
+        s << "inflowVelocity " << open.inflowVelocity() << ";\n";
+    }
     return s.str();
 }
 
@@ -159,6 +163,12 @@ void SolverOutput::printSetup() const {
     if (open_.params().inflow.active) {
         std::cout << "    inflow buffer: U1 = " << open_.params().inflow.velocity
                   << " m/s, h1 = " << open_.params().inflow.depth << " m\n";
+        if (open_.hasVariableInflow()) {
+            const auto& v = open_.params().variableHeight;
+            std::cout << "    variable height: the inflow imposes q = " << v.flowRate
+                      << " m2/s; its level follows the water depth over x = " << v.bandStart
+                      << " .. " << v.bandEnd << " m\n";
+        }
     }
     if (open_.params().outflow.active) {
         std::cout << "    outflow buffer: U2 = " << open_.params().outflow.velocity
@@ -218,6 +228,10 @@ void SolverOutput::writeTime(Scalar dt) {
     if (open_.hasTailgate()) {
         std::cout << "    tailgate: outflow velocity " << open_.outflowVelocity() << " m/s (U2 "
                   << open_.params().outflow.velocity << " m/s)\n";
+    }
+    if (open_.hasVariableInflow()) {
+        std::cout << "    variable-height inflow: depth " << open_.inflowDepth() << " m, velocity "
+                  << open_.inflowVelocity() << " m/s\n";
     }
     std::cout << std::endl;
 }

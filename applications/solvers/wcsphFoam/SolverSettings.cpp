@@ -334,6 +334,44 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
                                         "sets the velocity from U2, up to 3 U2)");
         }
     }
+    if (o.inflow.active && particles.subDict("inflow").found("variableHeightFlowRate")) {
+        const io::Dictionary& in = particles.subDict("inflow");
+        if (!in.isDict("variableHeightFlowRate")) {
+            throw in.error("variableHeightFlowRate",
+                           "must be a dictionary { flowRate; bandStart; bandEnd; }");
+        }
+        const io::Dictionary& vh = in.subDict("variableHeightFlowRate");
+        vh.checkKeys({"flowRate", "bandStart", "bandEnd"});
+        boundaries::VariableHeightInflow& v = o.variableHeight;
+        v.active = true;
+        v.flowRate = getPositive<double>(vh, "flowRate");
+        v.bandStart = finite(vh, "bandStart");
+        v.bandEnd = finite(vh, "bandEnd");
+        v.maxDepth = p.hi.y() - o.inflow.bedY - p.dx;
+        const double qMax = limits::maxVelocity * (p.hi.y() - p.lo.y());
+        if (!(v.flowRate <= qMax)) {
+            throw vh.error("flowRate", showValue(v.flowRate) + " m2/s is more than the limit " +
+                                           showValue(limits::maxVelocity) +
+                                           " m/s times the domain's height (" +
+                                           showValue(qMax) + " m2/s)");
+        }
+        if (!(v.bandStart >= o.inflow.xEnd)) {
+            throw vh.error("bandStart", "the level band must start downstream of the inflow "
+                                        "buffer (xEnd " + showValue(o.inflow.xEnd) +
+                                            " m), found " + showValue(v.bandStart) + " m");
+        }
+        if (!(v.bandEnd >= v.bandStart + p.dx && v.bandEnd <= p.hi.x())) {
+            throw vh.error("bandEnd", "must lie between bandStart + dx (" +
+                                          showValue(v.bandStart + p.dx) + " m) and the domain "
+                                          "box's end " + showValue(p.hi.x()) + " m, found " +
+                                          showValue(v.bandEnd) + " m");
+        }
+        if (!(v.maxDepth > p.dx)) {
+            throw in.error("bedY", "no room for a variable-height inflow between the bed " +
+                                       showValue(o.inflow.bedY) + " m and the domain top " +
+                                       showValue(p.hi.y()) + " m");
+        }
+    }
     o.dx = p.dx;
     o.rho0 = p.eos.rho0;
     o.c0 = p.eos.c0;

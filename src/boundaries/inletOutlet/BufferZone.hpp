@@ -17,6 +17,21 @@ struct BufferZone {
     Scalar bedY = 0; ///< the bed level under the buffer [m] (a basin's bed may differ per end)
 };
 
+/// A subcritical inflow that imposes its discharge and takes its level from the water
+/// downstream of it (OpenFOAM's variableHeightFlowRateInletVelocity). A buffer that imposes
+/// both its depth and its velocity over-specifies a subcritical inlet: a structure that
+/// passes the discharge at another head (a gate, a sill) then leaves a drop or a bore at the
+/// buffer. Here each new column of the buffer gets as many lattice rows as the water just
+/// downstream is deep (its volume depth over the first 'band' metres), and the rows move at
+/// U = flowRate / (rows dx), so the buffer releases exactly flowRate whatever the level.
+struct VariableHeightInflow {
+    bool active = false;
+    Scalar flowRate = 0; ///< q [m2/s] imposed
+    Scalar bandStart = 0; ///< [m] the level is the volume depth of the fluid in
+    Scalar bandEnd = 0;   ///<     bandStart <= x < bandEnd, downstream of the buffer
+    Scalar maxDepth = 0;  ///< [m] the rows stop below it (the domain box's top)
+};
+
 /// The outflow's tailgate: the outflow velocity that holds the fluid mass at a target, as a
 /// laboratory tailgate is set until the jump stays where it is wanted. With the velocity U2
 /// fixed, the tailwater settles at h2 = q / U2 whatever the jet brings to the toe; any
@@ -36,6 +51,7 @@ struct Tailgate {
 struct OpenBoundaryParams {
     BufferZone inflow;
     BufferZone outflow;
+    VariableHeightInflow variableHeight; ///< the inflow's level from the flow (inactive: fixed)
     Tailgate tailgate; ///< the outflow velocity from the fluid mass (inactive: U2 fixed)
     Scalar dx = 0;
     Scalar rho0 = 1000;

@@ -10,6 +10,11 @@
 /// stays complete and the discharge h1 U1 enters smoothly. New ids come from a counter that
 /// is part of the restart state; new particles are appended in the order of the particles
 /// they replace (deterministic).
+///
+/// With a variable height (BufferZone.hpp, VariableHeightInflow) the refill is by column: when
+/// the particle of the bottom row of a column turns fluid, a whole new column of rows()
+/// particles is created 'layers' dx upstream, rows() set from the measured level by setLevel,
+/// and the rows move at flowRate / (rows() dx).
 
 #include "boundaries/inletOutlet/BufferRegion.hpp"
 
@@ -17,11 +22,14 @@ namespace wcsph::boundaries {
 
 class InflowBuffer : public BufferRegion {
 public:
-    explicit InflowBuffer(const OpenBoundaryParams& p)
-        : BufferRegion(p, p.inflow, ParticleKind::inlet) {}
+    explicit InflowBuffer(const OpenBoundaryParams& p);
 
     /// Velocity, density and pressure of the inlet particles.
-    void impose(ParticleSet& ps) const { imposeHydrostatic(ps, zone_.bedY + zone_.depth, false); }
+    /// (Not below 0 with a variable height: a column made when the water stood higher keeps
+    /// its upper rows until it has passed.)
+    void impose(ParticleSet& ps) const {
+        imposeHydrostatic(ps, zone_.bedY + zone_.depth, variable_.active);
+    }
     /// Inlet particle i past xEnd: it turns fluid and a new inlet particle refills its row.
     /// Returns whether it did.
     bool release(ParticleSet& ps, std::size_t i, BufferCounters& c);
@@ -32,7 +40,21 @@ public:
     Label nextId() const { return nextId_; }
     void setNextId(Label id) { nextId_ = id; }
 
+    /// Variable height: the rows of the next columns from the water depth downstream [m]
+    /// (rounded to whole rows, at least one, below maxDepth), and the velocity that makes
+    /// them carry flowRate. Nothing without a variable height.
+    void setLevel(Scalar waterDepth);
+    bool variableHeight() const { return variable_.active; }
+    /// Rows of a new column, its depth rows() dx and velocity (the imposed ones when fixed).
+    int rows() const { return rows_; }
+    Scalar depth() const { return zone_.depth; }
+    Scalar velocity() const { return zone_.velocity; }
+
 private:
+    void addColumn(ParticleSet& ps, Scalar x, BufferCounters& c);
+
+    VariableHeightInflow variable_;
+    int rows_ = 0;
     Label nextId_ = 0;
 };
 

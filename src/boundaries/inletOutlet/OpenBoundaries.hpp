@@ -37,6 +37,14 @@ public:
     /// summed over every processor; returns the velocity set.
     Scalar controlOutflow(Scalar fluidMass);
     bool hasTailgate() const { return p_.tailgate.active && outflow_.active(); }
+    /// The variable-height inflow (when there is one): the rows and velocity of the next
+    /// inflow columns from the water depth measured downstream of the buffer [m] (the volume
+    /// depth over params().variableHeight.bandStart .. bandEnd, summed over every processor).
+    void controlInflow(Scalar waterDepth) { inflow_.setLevel(waterDepth); }
+    bool hasVariableInflow() const { return p_.variableHeight.active && inflow_.active(); }
+    /// The inflow's depth and velocity now (the imposed ones without a variable height).
+    Scalar inflowDepth() const { return inflow_.depth(); }
+    Scalar inflowVelocity() const { return inflow_.velocity(); }
     /// The velocity of the outlet particles now [m/s].
     Scalar outflowVelocity() const { return outflow_.velocity(); }
 

@@ -105,6 +105,7 @@ Scalar WcsphScheme::stableDeltaT(Scalar time) {
     sortByCell();
     collectively([&] { checkState(time); });
     controlTailgate();
+    controlInflow();
     imposeBoundaries();
     sph::ForceExtremes rates = computeForces(); // at t^n
     if (exchange_) {
@@ -187,6 +188,32 @@ void WcsphScheme::controlTailgate() {
     }
     fluidMass_ = total * unit;
     open_->controlOutflow(fluidMass_);
+}
+
+/// The volume depth of the fluid in the band, summed in fixed point as the tailgate's mass
+/// (units of 2^-24 dx^2), so that a decomposed run sets the serial run's rows bit for bit.
+void WcsphScheme::controlInflow() {
+    if (!open_ || !open_->hasVariableInflow()) {
+        return;
+    }
+    const boundaries::VariableHeightInflow& v = open_->params().variableHeight;
+    const Scalar unit = params_.dx * params_.dx * 0x1p-24;
+    const std::vector<std::uint8_t>* halo =
+        exchange_ && !exchange_->halo().empty() ? &exchange_->halo() : nullptr;
+    std::int64_t sum = 0;
+    for (std::size_t i = 0; i < ps_.size(); ++i) {
+        const Scalar x = ps_.position[i].x();
+        if (ps_.kind[i] == ParticleKind::fluid && x >= v.bandStart && x < v.bandEnd &&
+            !(halo && (*halo)[i])) {
+            sum += std::llround(ps_.mass[i] / ps_.rho[i] / unit);
+        }
+    }
+    double total = static_cast<double>(sum);
+    if (exchange_) {
+        const ScopedTimer t(timers_.exchange);
+        exchange_->sumAll(&total, 1);
+    }
+    open_->controlInflow(total * unit / (v.bandEnd - v.bandStart));
 }
 
 /// Bin the particles, put them in cell order, list the walls.

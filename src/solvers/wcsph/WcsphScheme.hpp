@@ -102,6 +102,8 @@ private:
     void transferBuffers();
     /// The tailgate: the outflow velocity from the fluid mass (collective in parallel runs).
     void controlTailgate();
+    /// The variable-height inflow: its rows from the water depth downstream (collective).
+    void controlInflow();
     /// Run f on every processor; if it threw on any, throw on all (collective), so that no
     /// processor waits for a message from one that stopped.
     template <class F> void collectively(F&& f);

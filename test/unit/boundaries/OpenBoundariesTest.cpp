@@ -212,3 +212,112 @@ TEST(OpenBoundaries, TailgateHoldsTheFluidMass) {
     EXPECT_GT(uGate, 0.45) << uGate; // opened towards the stream's 0.5 m/s
     EXPECT_LT(uGate, 0.6);
 }
+
+namespace {
+
+boundaries::OpenBoundaryParams variableHeightParams(double flowRate) {
+    boundaries::OpenBoundaryParams p;
+    p.dx = 0.004;
+    p.c0 = 10;
+    p.inflow = {true, -0.016, 0.0, 0.02, 0.5, 4};
+    p.variableHeight = {true, flowRate, 0.016, 0.056, 0.08};
+    return p;
+}
+
+} // namespace
+
+// The rows of a variable-height inflow are the water depth in whole rows (at least one, at
+// most what fits under maxDepth), and they move at flowRate / (rows dx); a level that is
+// not a number keeps the rows it had. A fixed inflow ignores the level.
+TEST(OpenBoundaries, VariableHeightInflowRowsFollowTheLevel) {
+    boundaries::InflowBuffer in(variableHeightParams(0.01));
+    ASSERT_TRUE(in.variableHeight());
+    EXPECT_EQ(in.rows(), 5); // the starting depth 0.02 m
+    in.setLevel(0.031);      // 7.75 rows
+    EXPECT_EQ(in.rows(), 8);
+    EXPECT_NEAR(in.depth(), 0.032, 1e-15);
+    EXPECT_NEAR(in.velocity(), 0.01 / 0.032, 1e-15);
+    in.setLevel(std::nan(""));
+    EXPECT_EQ(in.rows(), 8);
+    in.setLevel(0.0);
+    EXPECT_EQ(in.rows(), 1);
+    EXPECT_NEAR(in.velocity(), 0.01 / 0.004, 1e-12);
+    in.setLevel(1e3);
+    EXPECT_EQ(in.rows(), 20); // floor(0.08 / 0.004)
+    boundaries::OpenBoundaryParams fixed = variableHeightParams(0.01);
+    fixed.variableHeight.active = false;
+    boundaries::InflowBuffer f(fixed);
+    f.setLevel(0.031);
+    EXPECT_EQ(f.rows(), 5);
+    EXPECT_DOUBLE_EQ(f.velocity(), 0.5);
+}
+
+// A column of 5 rows reaches xEnd while the level asks for 3: its bottom particle refills a
+// whole column of 3 rows one buffer length upstream, with the hydrostatic state of the new
+// level and the velocity that carries the flow rate; its other rows refill nothing.
+TEST(OpenBoundaries, VariableHeightInflowRefillsWholeColumns) {
+    boundaries::InflowBuffer in(variableHeightParams(0.006));
+    in.setLevel(0.0125); // 3.1 rows
+    ASSERT_EQ(in.rows(), 3);
+    ParticleSet ps;
+    const double dx = 0.004, x = 0.0003;
+    for (int k = 0; k < 5; ++k) {
+        ps.add(Vector2(x, (k + 0.5) * dx), Vector2(0.5, 0), 1000, 0, 1000 * dx * dx,
+               ParticleKind::inlet, k);
+    }
+    in.setNextId(5);
+    boundaries::BufferCounters c;
+    for (std::size_t i = 0; i < 5; ++i) {
+        EXPECT_TRUE(in.release(ps, i, c));
+    }
+    ASSERT_EQ(ps.size(), 8u);
+    EXPECT_EQ(c.entered, 5);
+    EXPECT_EQ(c.created, 3);
+    EXPECT_EQ(in.nextId(), 8);
+    for (std::size_t i = 5; i < 8; ++i) {
+        const double y = (static_cast<double>(i - 5) + 0.5) * dx;
+        EXPECT_EQ(ps.kind[i], ParticleKind::inlet);
+        EXPECT_NEAR(ps.position[i].x(), x - 4 * dx, 1e-15);
+        EXPECT_NEAR(ps.position[i].y(), y, 1e-15);
+        EXPECT_NEAR(ps.velocity[i].x(), 0.006 / 0.012, 1e-15);
+        const double p = 1000 * 9.81 * (0.012 - y);
+        EXPECT_NEAR(ps.p[i], p, 1e-9);
+        EXPECT_NEAR(ps.rho[i], 1000 + p / 100, 1e-9);
+        EXPECT_NEAR(ps.mass[i], ps.rho[i] * dx * dx, 1e-15);
+    }
+    // A particle not yet at xEnd stays inlet and creates nothing.
+    ps.position[5].x() = -0.001;
+    EXPECT_FALSE(in.release(ps, 5, c));
+    EXPECT_EQ(ps.size(), 8u);
+}
+
+// Through the scheme: the inflow starts at 3 rows (0.012 m) over water 0.02 m deep; the
+// level band reads the water's depth, so the inflow grows to its 5 rows at flowRate / 0.02,
+// and the mass let in is rho0 q t to within one column. The bookkeeping holds throughout.
+TEST(OpenBoundaries, VariableHeightInflowTakesItsLevelFromTheWater) {
+    Channel c = makeChannel();
+    c.open.inflow.depth = 0.012;
+    c.open.variableHeight = {true, 0.01, 0.016, 0.056, 0.08};
+    boundaries::OpenBoundaries open(c.open);
+    ASSERT_TRUE(open.hasVariableInflow());
+    EXPECT_NEAR(open.inflowDepth(), 0.012, 1e-15);
+    open.setNextId(c.ps.nextId());
+    const std::size_t n0 = nonWall(c.ps);
+    solvers::WcsphScheme scheme(c.scheme, c.ps, &open);
+    double t = 0;
+    while (t < 0.06) {
+        const double dt = scheme.stableDeltaT(t);
+        ASSERT_NEAR(open.inflowDepth(), 0.02, 1e-15);
+        ASSERT_NEAR(open.inflowVelocity(), 0.5, 1e-12);
+        scheme.step(dt);
+        t += dt;
+        const auto& k = open.counters();
+        ASSERT_EQ(nonWall(c.ps), n0 + k.created - k.removed - k.backflow);
+    }
+    const auto& k = open.counters();
+    EXPECT_GT(k.entered, 0);
+    const double column = 5 * 1000.5 * c.spec.dx * c.spec.dx;
+    EXPECT_NEAR(k.massIn, 1000 * 0.01 * t, column);
+    std::set<Label> ids(c.ps.id.begin(), c.ps.id.end());
+    EXPECT_EQ(ids.size(), c.ps.size());
+}

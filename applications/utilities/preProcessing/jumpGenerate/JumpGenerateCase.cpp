@@ -136,6 +136,14 @@ std::string particlePropertiesText(const GenerateInput& in, const ParticleSet& p
         if (basin) {
             inflow.set("bedY", len(generation::bedLevel(c.basin.bed, 0)));
         }
+        if (c.inflowLevelBand > 0) {
+            Dictionary vh;
+            const Scalar x0 = generation::variableHeightBandStart(c);
+            vh.set("flowRate", formatNumber(c.upstream.depth * c.upstream.velocity));
+            vh.set("bandStart", len(x0));
+            vh.set("bandEnd", len(x0 + c.inflowLevelBand));
+            inflow.setDict("variableHeightFlowRate", vh);
+        }
         d.setDict("inflow", inflow);
         Dictionary outflow;
         outflow.set("xStart", len(c.length));
