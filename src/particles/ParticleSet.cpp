@@ -202,11 +202,21 @@ void PairArrays::packNonWall(const ParticleSet& ps) {
     }
 }
 
-void PairArrays::repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which) {
+void PairArrays::repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which,
+                        const std::uint8_t* zeroVolume) {
     const auto sn = static_cast<std::ptrdiff_t>(which.size());
 #pragma omp parallel for schedule(static) if (sn > 2048)
     for (std::ptrdiff_t w = 0; w < sn; ++w) {
-        copyState(ps, which[w]);
+        const std::uint32_t i = which[w];
+        copyState(ps, i);
+        if (zeroVolume && zeroVolume[w]) {
+            vol[i] = 0;
+            volFluid[i] = 0;
+            if (single) {
+                fvol[i] = 0;
+                fvolFluid[i] = 0;
+            }
+        }
     }
 }
 

@@ -108,8 +108,11 @@ struct PairArrays {
     std::size_t size() const { return x.empty() ? 0 : x.size() - padding; }
     /// Copy every particle of 'ps' (parallel over particles).
     void pack(const ParticleSet& ps);
-    /// Copy u, rho, p and the volumes of the listed particles only (after a wall update).
-    void repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which);
+    /// Copy u, rho, p and the volumes of the listed particles only (after a wall update);
+    /// where zeroVolume[w] is set (walls with separation whose node is dry: GhostWalls.hpp)
+    /// particle which[w] gets no volume, so that no pair loop sees it.
+    void repack(const ParticleSet& ps, const std::vector<std::uint32_t>& which,
+                const std::uint8_t* zeroVolume = nullptr);
     std::size_t bytes() const {
         return 8 * x.capacity() * sizeof(double) + 6 * fux.capacity() * sizeof(float) +
                nonWall.before.capacity() * sizeof(std::uint32_t) +

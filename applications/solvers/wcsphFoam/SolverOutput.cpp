@@ -143,6 +143,7 @@ void SolverOutput::printSetup() const {
               << " m2/s), CFL = " << sp.cfl << "\n    density diffusion "
               << diffusionName(sp.diffusion) << " (delta = " << sp.delta << "), walls "
               << (sp.slip == boundaries::WallSlip::freeSlip ? "free slip" : "no slip")
+              << (sp.wallSeparation ? " with separation (the walls never pull)" : "")
               << (sp.singleFields ? ", fields U rho p in single precision" : "")
               << (sp.singlePairs ? ", float pair loops" : ", double pair loops")
               << (sp.shifting.active ? ", particle shifting sun2017 (C = " +

@@ -192,11 +192,12 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
         sph::DensityDiffusion::fourtakas);
     p.delta = getInRangeOrDefault(diff, "delta", 0.0, 1.0, 0.1);
     const io::Dictionary walls = schemes.subDictOrEmpty("walls");
-    walls.checkKeys({"slip"});
+    walls.checkKeys({"slip", "separation"});
     p.slip = getEnumOrDefault<boundaries::WallSlip>(
         walls, "slip",
         {{"free", boundaries::WallSlip::freeSlip}, {"no", boundaries::WallSlip::noSlip}},
         boundaries::WallSlip::freeSlip);
+    p.wallSeparation = walls.getOrDefault<bool>("separation", false);
     p.shifting = readShifting(schemes.subDictOrEmpty("shifting"));
     p.relaxation = readRelaxation(schemes.subDictOrEmpty("densityRelaxation"));
 

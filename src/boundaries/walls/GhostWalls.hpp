@@ -13,6 +13,16 @@
 ///   u_k   = -u_I                                    (no slip, wall at rest)
 /// with n = (r_I - r_k)/|r_I - r_k| the wall normal into the fluid. A node with no fluid
 /// within the support (dry wall) gets p = 0, rho = rho0, u = 0.
+///
+/// Separation (sphSchemes walls { separation yes; }, WallParams::separation): the wall
+/// pushes water and never pulls it. A ghost's pressure is not below 0, and a ghost whose
+/// node is dry is marked in 'dry' (one flag per wall of the list) so that the pair loops
+/// give it no volume: its image is air, which a ghost at rest with rho0 would otherwise turn
+/// into a no-slip solid under a jet that leaves the wall (the artificial viscosity acts on
+/// every pair). The third part, no negative fluid pressure on the wall pairs, is the
+/// scheme's (PairLoops::removeWallTension). Without it water clings to a gate's lip under
+/// the -300 Pa the kernel-rounded corner produces, and the jet leaves 20 % too thick
+/// (doc/validation.md, "Sluice gate").
 
 #include "boundaries/walls/GhostPair.hpp"
 #include "core/Types.hpp"
@@ -22,6 +32,7 @@
 #include "sph/neighbours/NeighbourLoop.hpp"
 #include "sph/physics/EquationOfState.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -36,6 +47,7 @@ struct WallParams {
     WallSlip slip = WallSlip::freeSlip;
     /// Below this Shepard sum the node counts as dry (fraction of a full support, ~1).
     Scalar minShepard = 0.1;
+    bool separation = false; ///< the wall never pulls (see the file's comment)
 };
 
 /// The ghost-wall update as a body of sph::NeighbourLoop over the wall particles
@@ -55,6 +67,8 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
     Kernel K;
     WallParams wp;
     const std::uint32_t* wallIndex;
+    /// With separation: out, per wall of the list, 1 where the node is dry (else 0).
+    std::uint8_t* dry = nullptr;
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t w0, std::ptrdiff_t w1, Result&) const {
@@ -87,7 +101,7 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
                         ghostPair(wV, xk.x() - pos.xs<T>(j), xk.y() - pos.ys<T>(j),
                                   neighbourState<T>(j), c, s);
                     });
-                finish(k, node, xk, laneSums(s));
+                finish(w, k, node, xk, laneSums(s));
             }
         }
     }
@@ -122,7 +136,7 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
                     ghostPair(wV, kx + rx, ky + ry, sj, c, s);
                 },
                 ranges);
-            finish(k, node, xk, laneSumsDouble(s));
+            finish(w, k, node, xk, laneSumsDouble(s));
         }
     }
 
@@ -134,9 +148,13 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
     }
 
     /// Wall particle k from the Shepard sums around its node.
-    [[gnu::always_inline]] void finish(std::uint32_t k, const Vector2& node, const Vector2& xk,
-                                       const ShepardSums<double>& s) const {
-        if (s.w < wp.minShepard) {
+    [[gnu::always_inline]] void finish(std::ptrdiff_t w, std::uint32_t k, const Vector2& node,
+                                       const Vector2& xk, const ShepardSums<double>& s) const {
+        const bool isDry = s.w < wp.minShepard;
+        if (dry) {
+            dry[w] = isDry ? 1 : 0;
+        }
+        if (isDry) {
             ps.p[k] = 0;
             ps.rho[k] = wp.eos.rho0;
             ps.velocity[k].setZero();
@@ -144,7 +162,7 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
         }
         const Scalar inv = 1.0 / s.w;
         const Vector2 uI(s.ux * inv, s.uy * inv);
-        const Scalar pK = s.p * inv;
+        const Scalar pK = wp.separation ? std::max<Scalar>(0, s.p * inv) : s.p * inv;
         ps.p[k] = pK;
         ps.rho[k] = sph::density(pK, wp.eos);
         if (wp.slip == WallSlip::freeSlip) {
@@ -164,10 +182,15 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
 /// evaluation and keeps its own NeighbourLoop.
 template <class Kernel>
 void updateGhostWalls(ParticleSet& ps, const CellList& cells, const Kernel& K,
-                      const WallParams& wp, const std::vector<std::uint32_t>& wallIndex) {
+                      const WallParams& wp, const std::vector<std::uint32_t>& wallIndex,
+                      std::vector<std::uint8_t>* dry = nullptr) {
     PairArrays a;
     a.pack(ps);
-    const GhostWallUpdate<Kernel> body{ps, a, cells, K, wp, wallIndex.data()};
+    if (dry) {
+        dry->assign(wallIndex.size(), 0);
+    }
+    const GhostWallUpdate<Kernel> body{ps, a, cells, K, wp, wallIndex.data(),
+                                       dry ? dry->data() : nullptr};
     sph::NeighbourLoop<GhostWallUpdate<Kernel>>(2)(body,
                                                    static_cast<std::ptrdiff_t>(wallIndex.size()));
 }

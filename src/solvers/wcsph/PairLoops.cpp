@@ -42,7 +42,7 @@ bool compactedFloatLoops() {
 template <class Kernel, bool single> class KernelPairLoops final : public PairLoops {
 public:
     explicit KernelPairLoops(const SchemeParams& p)
-        : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip},
+        : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip, 0.1, p.wallSeparation},
           shifting_(p.shifting), h_(p.h), c0_(p.eos.c0), dx_(p.dx),
           compacted_(compactedFloatLoops()), invLattice_(1.0 / latticeKernelSum(K_, p.dx)) {}
 
@@ -55,9 +55,10 @@ public:
     }
 
     void walls(ParticleSet& ps, const PairArrays& a, const CellList& cells,
-               const std::vector<std::uint32_t>& walls) const override {
+               const std::vector<std::uint32_t>& walls, std::uint8_t* dry) const override {
         requireFloatCopies(a);
-        const boundaries::GhostWallUpdate<Kernel, single> body{ps, a, cells, K_, wp_, walls.data()};
+        const boundaries::GhostWallUpdate<Kernel, single> body{ps,      a,           cells, K_,
+                                                               wp_,     walls.data(), dry};
         wall_(body, static_cast<std::ptrdiff_t>(walls.size()));
     }
 
@@ -166,11 +167,45 @@ public:
                     const Scalar VV = a.vol[j] * a.vol[k] * K_.F(r2);
                     const Vector2 u(a.ux[j] - uk.x(), a.uy[j] - uk.y());
                     const Scalar pi = u.dot(r) / (r2 + fc_.eta2);
-                    fp += (a.p[j] + a.p[k]) * VV * r;           // minus the force on j
+                    // With separation the fluid's negative pressure is not on its wall
+                    // pairs (removeWallTension): the reaction leaves it out too.
+                    const Scalar pj = wp_.separation ? std::max<Scalar>(0, a.p[j]) : a.p[j];
+                    fp += (pj + a.p[k]) * VV * r;               // minus the force on j
                     fv -= fc_.viscCoeff * pi * VV * r;
                 });
             out[static_cast<std::size_t>(patch)].pressure += fp;
             out[static_cast<std::size_t>(patch)].viscous += fv;
+        }
+    }
+
+    // Few particles have a negative pressure (a corner the flow turns round, a splash), so
+    // a scalar pass over those after the force loop costs less than a mask in it. Each
+    // particle's sum is its own: the result does not depend on the schedule.
+    void removeWallTension(const PairArrays& a, const CellList& cells, const ParticleKind* own,
+                           const ParticleKind* kind, sph::ParticleRates& rates) const override {
+        const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+        const Scalar s2 = K_.support2();
+        const auto n = static_cast<std::ptrdiff_t>(a.size());
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if (own[i] != ParticleKind::fluid || !(a.p[i] < 0)) {
+                continue;
+            }
+            const Vector2 xi(a.x[i], a.y[i]);
+            Vector2 g = Vector2::Zero(); // SUM_wall grad_i W_ij V_j
+            sph::forEachCandidate<double, false>(
+                cells, xi, xi.x(), xi.y(), pos, s2,
+                [&](std::uint32_t j, double, double, double, kernels::simd::AllLanes) {
+                    if (kind[j] != ParticleKind::wall) {
+                        return;
+                    }
+                    const Vector2 r(xi.x() - a.x[j], xi.y() - a.y[j]);
+                    const Scalar r2 = r.squaredNorm();
+                    if (r2 < s2) {
+                        g += K_.F(r2) * a.vol[j] * r;
+                    }
+                });
+            rates.acceleration[static_cast<std::size_t>(i)] += (a.p[i] / a.rho[i]) * g;
         }
     }
 

@@ -30,9 +30,18 @@ public:
     /// Rates of every particle from the packed state 'a' (binned in 'cells').
     virtual ForceMax forces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                             sph::ParticleRates& rates) const = 0;
-    /// p, rho and u of the wall particles 'walls' of 'ps' from the packed state 'a'.
+    /// p, rho and u of the wall particles 'walls' of 'ps' from the packed state 'a'; with
+    /// wall separation, dry[w] (walls.size() flags) says whether wall w's node is dry.
     virtual void walls(ParticleSet& ps, const PairArrays& a, const CellList& cells,
-                       const std::vector<std::uint32_t>& walls) const = 0;
+                       const std::vector<std::uint32_t>& walls,
+                       std::uint8_t* dry = nullptr) const = 0;
+    /// Wall separation: takes the negative pressure of each fluid particle out of its wall
+    /// pairs (p_i -> 0 there), adding p_i / rho_i SUM_wall grad_i W_ij V_j to its rates.
+    /// 'own' marks the particles whose rates are computed (fluid; halo copies are walls in
+    /// it), 'kind' the true kinds (the walls of the sum).
+    virtual void removeWallTension(const PairArrays& a, const CellList& cells,
+                                   const ParticleKind* own, const ParticleKind* kind,
+                                   sph::ParticleRates& rates) const = 0;
     /// The shift of every fluid particle (zero for the others) from the packed state 'a'
     /// after the corrector; maxSpeed sets Ma in D = C Ma (2h)^2. With correctDensity,
     /// 'divergence' gets div(shift) at every particle (0 but for fluid), else it is emptied.

@@ -38,6 +38,10 @@ struct SchemeParams {
     Scalar delta = 0.1;          ///< density-diffusion coefficient
     Scalar cfl = 0.2;            ///< CFL number
     boundaries::WallSlip slip = boundaries::WallSlip::freeSlip;
+    /// sphSchemes walls { separation yes; }: the walls push and never pull (ghost pressure
+    /// not below 0, dry ghosts without volume, no negative fluid pressure on wall pairs;
+    /// boundaries/walls/GhostWalls.hpp). false: the paper's ghost walls, bitwise.
+    bool wallSeparation = false;
     Vector2 lo = Vector2(-1, -1); ///< domain box (cell grid) [m]
     Vector2 hi = Vector2(1, 1);
     /// |rho/rho0 - 1| above this stops the run. 0.2, not 0.1: with c0 = 10 max(|U| + sqrt(g h))

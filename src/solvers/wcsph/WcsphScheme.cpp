@@ -272,12 +272,17 @@ void WcsphScheme::imposeBoundaries() {
     // read it.
     precision_.store(ps_);
     pairs_.pack(ps_);
+    std::uint8_t* dry = nullptr;
+    if (params_.wallSeparation) {
+        wallDry_.resize(wallIndex_.size());
+        dry = wallDry_.data();
+    }
     {
         const ScopedTimer walls(timers_.walls);
-        loops_->walls(ps_, pairs_, cells_, wallIndex_);
+        loops_->walls(ps_, pairs_, cells_, wallIndex_, dry);
     }
     precision_.store(ps_, wallIndex_);
-    pairs_.repack(ps_, wallIndex_);
+    pairs_.repack(ps_, wallIndex_, dry);
 }
 
 /// Rates of every fluid particle from the state packed by imposeBoundaries(); others get
@@ -287,6 +292,11 @@ sph::ForceExtremes WcsphScheme::computeForces() {
     const ForceMax m = loops_->forces(pairs_, cells_,
                                       forceKind_.empty() ? ps_.kind.data() : forceKind_.data(),
                                       rates_);
+    if (params_.wallSeparation) {
+        loops_->removeWallTension(pairs_, cells_,
+                                  forceKind_.empty() ? ps_.kind.data() : forceKind_.data(),
+                                  ps_.kind.data(), rates_);
+    }
     // Buffer particles move at their imposed speed: they bound the step too.
     double maxU2 = m.u2;
     for (std::size_t i = 0; i < ps_.size(); ++i) {

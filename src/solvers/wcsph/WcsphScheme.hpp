@@ -113,6 +113,7 @@ private:
     boundaries::OpenBoundaries* open_; ///< null: no buffers
     DomainExchange* exchange_;         ///< null: serial
     std::vector<ParticleKind> forceKind_; ///< kinds with halo copies as walls (no rates)
+    std::vector<std::uint8_t> wallDry_;   ///< wall separation: per wall of wallIndex_, dry node
     std::unique_ptr<PairLoops> loops_;
     CellList cells_;
     std::vector<std::uint32_t> wallIndex_; ///< the wall particles, in the sorted order

@@ -938,3 +938,138 @@ TEST(WcsphScheme, FloatPairLoopsConserveMomentumToFloatRoundOff) {
     EXPECT_LT(m.drift, 1e-6 * m.scale) << "momentum drift " << m.drift;
     EXPECT_GT(m.drift, 0.0) << "float round-off should show (or the loops are double)";
 }
+
+namespace {
+
+/// The coarse tank with every fluid pressure set to p (rho from the EOS), at rest; the
+/// walls listed in cell order.
+struct UniformTank {
+    generation::TankSpec t = coarseTank();
+    ParticleSet ps;
+    generation::Box box;
+    std::vector<std::uint32_t> walls;
+};
+
+UniformTank uniformTank(double p) {
+    UniformTank u;
+    u.t.wallHeight = 2 * u.t.depth; // side walls standing dry above the water
+    u.ps = generation::generateTank(u.t);
+    u.box = generation::tankDomain(u.t);
+    for (std::size_t i = 0; i < u.ps.size(); ++i) {
+        if (u.ps.kind[i] == ParticleKind::fluid) {
+            u.ps.p[i] = p;
+            u.ps.rho[i] = 1000 + p / (u.t.fluid.c0 * u.t.fluid.c0);
+        }
+    }
+    return u;
+}
+
+} // namespace
+
+// Wall separation at the ghosts: a tank of water at -300 Pa (no gravity in the ghost
+// extrapolation) gives its bed ghosts -300 Pa with the paper's walls and 0 with separation;
+// the ghosts of the dry side walls above the water are flagged dry, those under the water
+// not, and the pressure of a wet ghost is otherwise the same.
+TEST(GhostWalls, SeparationClampsThePressureAndFlagsTheDryNodes) {
+    for (bool separation : {false, true}) {
+        UniformTank u = uniformTank(-300);
+        const kernels::RenormalisedGaussian K(4.0 / 3.0 * u.t.dx);
+        CellList cells(u.box.min, u.box.max, K.support());
+        cells.build(u.ps.position);
+        u.ps.permute(cells.order());
+        for (std::size_t i = 0; i < u.ps.size(); ++i) {
+            if (u.ps.kind[i] == ParticleKind::wall) {
+                u.walls.push_back(static_cast<std::uint32_t>(i));
+            }
+        }
+        boundaries::WallParams wp;
+        wp.eos.c0 = u.t.fluid.c0;
+        wp.g = Vector2::Zero();
+        wp.separation = separation;
+        std::vector<std::uint8_t> dry;
+        boundaries::updateGhostWalls(u.ps, cells, K, wp, u.walls, &dry);
+        ASSERT_EQ(dry.size(), u.walls.size());
+        int bed = 0, dryAbove = 0, wetSide = 0;
+        for (std::size_t w = 0; w < u.walls.size(); ++w) {
+            const std::uint32_t k = u.walls[w];
+            const Vector2 x = u.ps.position[k];
+            const bool side = x.x() < 0 || x.x() > u.t.length;
+            if (!side && x.y() < 0 && x.x() > 0.03 && x.x() < 0.07) {
+                EXPECT_NEAR(u.ps.p[k], separation ? 0.0 : -300.0, 1e-6) << x.transpose();
+                EXPECT_EQ(dry[w], 0);
+                ++bed;
+            }
+            if (side && x.y() > u.t.depth + 4 * u.t.dx) { // the support above the water
+                EXPECT_EQ(dry[w], 1) << x.transpose();
+                EXPECT_EQ(u.ps.p[k], 0.0);
+                ++dryAbove;
+            }
+            if (side && x.y() > 0.01 && x.y() < 0.03) {
+                EXPECT_EQ(dry[w], 0) << x.transpose();
+                ++wetSide;
+            }
+        }
+        EXPECT_GT(bed, 10);
+        EXPECT_GT(dryAbove, 10);
+        EXPECT_GT(wetSide, 10);
+    }
+}
+
+// Wall separation in the scheme: water at -300 Pa and at rest, without gravity. With the
+// paper's walls the bed row's support is complete (the ghosts mirror the water), so the
+// uniform pressure pulls it nowhere; with separation the bed holds nothing under tension
+// and the water's own pull lifts the bed row off it. The interior, a full support of water,
+// feels neither.
+TEST(WcsphScheme, WallSeparationLetsWaterUnderTensionLeaveTheBed) {
+    auto bedRowLift = [](bool separation, double& interior) {
+        UniformTank u = uniformTank(-300);
+        solvers::SchemeParams p = tankParams(u.t.dx, u.t.fluid.c0, u.box);
+        p.g = Vector2::Zero();
+        p.diffusion = sph::DensityDiffusion::none;
+        p.wallSeparation = separation;
+        solvers::WcsphScheme scheme(p, u.ps);
+        const double dt = scheme.stableDeltaT(0);
+        scheme.step(dt);
+        double bedRow = 0, mid = 0;
+        int nb = 0, nm = 0;
+        for (std::size_t i = 0; i < u.ps.size(); ++i) {
+            const Vector2 x = u.ps.position[i];
+            if (u.ps.kind[i] != ParticleKind::fluid || x.x() < 0.03 || x.x() > 0.07) {
+                continue;
+            }
+            if (x.y() < u.t.dx) {
+                bedRow += u.ps.velocity[i].y() / dt;
+                ++nb;
+            } else if (x.y() > 0.015 && x.y() < 0.035) {
+                mid += std::abs(u.ps.velocity[i].y()) / dt;
+                ++nm;
+            }
+        }
+        interior = mid / nm;
+        return bedRow / nb;
+    };
+    double interiorPaper = 0, interiorSeparation = 0;
+    const double paper = bedRowLift(false, interiorPaper);
+    const double separation = bedRowLift(true, interiorSeparation);
+    // The pull of 300 Pa over one spacing of water: 300 / (1000 * 0.005) = 60 m/s2 in scale.
+    EXPECT_GT(separation, 5.0) << "bed row acceleration " << separation << " m/s2";
+    EXPECT_LT(std::abs(paper), 0.05 * separation) << "paper's walls: " << paper << " m/s2";
+    EXPECT_LT(interiorPaper, 0.05 * separation);
+    EXPECT_LT(interiorSeparation, 0.05 * separation);
+}
+
+// The still tank with separation on stays at rest: its walls push as before (the bed's
+// pressure is positive) and its dry side walls above the water take no part.
+TEST(WcsphScheme, CoarseHydrostaticTankWithWallSeparationStaysAtRest) {
+    generation::TankSpec t = coarseTank();
+    t.wallHeight = 2 * t.depth;
+    ParticleSet ps = generation::generateTank(t);
+    solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+    p.wallSeparation = true;
+    solvers::WcsphScheme scheme(p, ps);
+    const double time = runTo(scheme, 0.5);
+    scheme.checkWalls(time);
+    const TankRest r = tankRest(ps, t);
+    EXPECT_LT(r.rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << r.rms;
+    EXPECT_NEAR(r.bedPressure, 1.0, 0.05);
+}
