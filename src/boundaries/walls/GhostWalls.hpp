@@ -48,6 +48,7 @@ struct WallParams {
     /// Below this Shepard sum the node counts as dry (fraction of a full support, ~1).
     Scalar minShepard = 0.1;
     bool separation = false; ///< the wall never pulls (see the file's comment)
+    Scalar solidReach2 = 0;  ///< (0.75 dx)^2: a node this close to a ghost lies in a solid
 };
 
 /// The ghost-wall update as a body of sph::NeighbourLoop over the wall particles
@@ -140,6 +141,47 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
         }
     }
 
+    /// Separation's tests at a node, for the few ghosts that need them (dry, or under
+    /// tension), in a scalar pass over the packed state: every particle with a volume
+    /// (fluid, buffers, walls) counts. nearAir: the first moment of the neighbours,
+    /// h |SUM grad W(node - r_j) V_j|, is above 0.03 (0 in a full support, loose or not;
+    /// 0.49, 0.16, 0.017 on the first three rows under a flat surface). insideSolid: the
+    /// nearest particle is a wall particle within 0.75 dx (a node in the open next to a
+    /// wall is at least a spacing from the first ghost row).
+    bool nearAir(const Vector2& node) const {
+        Vector2 m = Vector2::Zero();
+        const Scalar s2 = K.support2();
+        const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+        sph::forEachCandidate<double, false>(
+            cells, node, node.x(), node.y(), pos, s2,
+            [&](std::uint32_t j, double, double, double, kernels::simd::AllLanes) {
+                const Vector2 r(node.x() - a.x[j], node.y() - a.y[j]);
+                const Scalar r2 = r.squaredNorm();
+                if (r2 < s2 && r2 > 0) {
+                    m += K.F(r2) * a.vol[j] * r;
+                }
+            });
+        return K.h() * m.norm() > 0.03;
+    }
+    bool insideSolid(const Vector2& node) const {
+        Scalar best = 1e300;
+        bool wall = false;
+        const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
+        sph::forEachCandidate<double, false>(
+            cells, node, node.x(), node.y(), pos, K.support2(),
+            [&](std::uint32_t j, double, double, double, kernels::simd::AllLanes) {
+                if (!(a.vol[j] > 0)) {
+                    return; // padding
+                }
+                const Scalar r2 = (node - Vector2(a.x[j], a.y[j])).squaredNorm();
+                if (r2 < best) {
+                    best = r2;
+                    wall = a.volFluid[j] == 0;
+                }
+            });
+        return wall && best < wp.solidReach2;
+    }
+
     template <class T>
     [[gnu::always_inline]] sph::PairState<T> neighbourState(std::uint32_t j) const {
         namespace simd = kernels::simd;
@@ -152,7 +194,9 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
                                        const Vector2& xk, const ShepardSums<double>& s) const {
         const bool isDry = s.w < wp.minShepard;
         if (dry) {
-            dry[w] = isDry ? 1 : 0;
+            // A dry node in the open (its image is air) takes the ghost out; one inside a
+            // solid (a deep ghost, a corner's) keeps the paper's dry values.
+            dry[w] = isDry && !insideSolid(node) ? 1 : 0;
         }
         if (isDry) {
             ps.p[k] = 0;
@@ -162,7 +206,10 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
         }
         const Scalar inv = 1.0 / s.w;
         const Vector2 uI(s.ux * inv, s.uy * inv);
-        const Scalar pK = wp.separation ? std::max<Scalar>(0, s.p * inv) : s.p * inv;
+        Scalar pK = s.p * inv;
+        if (wp.separation && pK < 0 && nearAir(node)) {
+            pK = 0; // air reaches the node: the wall cannot hold its water under tension
+        }
         ps.p[k] = pK;
         ps.rho[k] = sph::density(pK, wp.eos);
         if (wp.slip == WallSlip::freeSlip) {

@@ -42,7 +42,7 @@ bool compactedFloatLoops() {
 template <class Kernel, bool single> class KernelPairLoops final : public PairLoops {
 public:
     explicit KernelPairLoops(const SchemeParams& p)
-        : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip, 0.1, p.wallSeparation},
+        : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip, 0.1, p.wallSeparation, 0.5625 * p.dx * p.dx},
           shifting_(p.shifting), h_(p.h), c0_(p.eos.c0), dx_(p.dx),
           compacted_(compactedFloatLoops()), invLattice_(1.0 / latticeKernelSum(K_, p.dx)) {}
 
@@ -192,20 +192,29 @@ public:
                 continue;
             }
             const Vector2 xi(a.x[i], a.y[i]);
-            Vector2 g = Vector2::Zero(); // SUM_wall grad_i W_ij V_j
-            sph::forEachCandidate<double, false>(
+            Vector2 g = Vector2::Zero();   // SUM_wall grad_i W_ij V_j
+            Vector2 all = Vector2::Zero(); // SUM_j grad_i W_ij V_j over every neighbour
+            sph::forEachCandidate<double, true>(
                 cells, xi, xi.x(), xi.y(), pos, s2,
                 [&](std::uint32_t j, double, double, double, kernels::simd::AllLanes) {
-                    if (kind[j] != ParticleKind::wall) {
-                        return;
-                    }
                     const Vector2 r(xi.x() - a.x[j], xi.y() - a.y[j]);
                     const Scalar r2 = r.squaredNorm();
-                    if (r2 < s2) {
-                        g += K_.F(r2) * a.vol[j] * r;
+                    if (!(r2 < s2) || !(r2 > 0)) {
+                        return;
+                    }
+                    const Vector2 gw = K_.F(r2) * a.vol[j] * r;
+                    all += gw;
+                    if (kind[j] == ParticleKind::wall) {
+                        g += gw;
                     }
                 });
-            rates.acceleration[static_cast<std::size_t>(i)] += (a.p[i] / a.rho[i]) * g;
+            // Only where air is within the support (the first moment of the neighbours
+            // h |SUM grad W V| above that of the third row under a flat surface): water
+            // under tension inside a full support (an acoustic transient in a submerged
+            // wake) has no air to separate into, and the wall holds it as the paper's does.
+            if (h_ * all.norm() > edgeSeparation_) {
+                rates.acceleration[static_cast<std::size_t>(i)] += (a.p[i] / a.rho[i]) * g;
+            }
         }
     }
 
@@ -233,6 +242,7 @@ private:
     Kernel K_;
     sph::FluidPairParams<double> fc_;
     boundaries::WallParams wp_;
+    Scalar edgeSeparation_ = 0.03;
     sph::NeighbourLoop<FluidForces<Kernel, single>> force_;
     sph::NeighbourLoop<boundaries::GhostWallUpdate<Kernel, single>> wall_;
     sph::ShiftingParams shifting_;

@@ -950,9 +950,10 @@ struct UniformTank {
     std::vector<std::uint32_t> walls;
 };
 
-UniformTank uniformTank(double p) {
+UniformTank uniformTank(double p, double depth = 0.05) {
     UniformTank u;
-    u.t.wallHeight = 2 * u.t.depth; // side walls standing dry above the water
+    u.t.depth = depth;
+    u.t.wallHeight = 0.1; // side walls standing dry above the water
     u.ps = generation::generateTank(u.t);
     u.box = generation::tankDomain(u.t);
     for (std::size_t i = 0; i < u.ps.size(); ++i) {
@@ -966,63 +967,73 @@ UniformTank uniformTank(double p) {
 
 } // namespace
 
-// Wall separation at the ghosts: a tank of water at -300 Pa (no gravity in the ghost
-// extrapolation) gives its bed ghosts -300 Pa with the paper's walls and 0 with separation;
-// the ghosts of the dry side walls above the water are flagged dry, those under the water
-// not, and the pressure of a wet ghost is otherwise the same.
-TEST(GhostWalls, SeparationClampsThePressureAndFlagsTheDryNodes) {
-    for (bool separation : {false, true}) {
-        UniformTank u = uniformTank(-300);
-        const kernels::RenormalisedGaussian K(4.0 / 3.0 * u.t.dx);
-        CellList cells(u.box.min, u.box.max, K.support());
-        cells.build(u.ps.position);
-        u.ps.permute(cells.order());
-        for (std::size_t i = 0; i < u.ps.size(); ++i) {
-            if (u.ps.kind[i] == ParticleKind::wall) {
-                u.walls.push_back(static_cast<std::uint32_t>(i));
+// Wall separation at the ghosts: water at -300 Pa (no gravity in the ghost extrapolation).
+// 10 rows deep, a bed ghost's node has no air within its support: it keeps the water's
+// -300 Pa, with the paper's walls and with separation alike. 2 rows deep, air is within the
+// support of the nodes: separation clamps those ghosts to 0. The ghosts of the dry side
+// walls above the water are flagged dry (their image is air; the scheme asks for the flags
+// only with separation), those under the water not.
+TEST(GhostWalls, SeparationClampsTensionWhereAirIsNearAndFlagsTheDryNodes) {
+    for (double depth : {0.05, 0.01}) {
+        for (bool separation : {false, true}) {
+            UniformTank u = uniformTank(-300, depth);
+            const kernels::RenormalisedGaussian K(4.0 / 3.0 * u.t.dx);
+            CellList cells(u.box.min, u.box.max, K.support());
+            cells.build(u.ps.position);
+            u.ps.permute(cells.order());
+            for (std::size_t i = 0; i < u.ps.size(); ++i) {
+                if (u.ps.kind[i] == ParticleKind::wall) {
+                    u.walls.push_back(static_cast<std::uint32_t>(i));
+                }
             }
+            boundaries::WallParams wp;
+            wp.eos.c0 = u.t.fluid.c0;
+            wp.g = Vector2::Zero();
+            wp.separation = separation;
+            wp.solidReach2 = 0.5625 * u.t.dx * u.t.dx;
+            std::vector<std::uint8_t> dry;
+            boundaries::updateGhostWalls(u.ps, cells, K, wp, u.walls, &dry);
+            ASSERT_EQ(dry.size(), u.walls.size());
+            const bool clamped = separation && depth < 0.02;
+            int bed = 0, dryAbove = 0, wetSide = 0;
+            for (std::size_t w = 0; w < u.walls.size(); ++w) {
+                const std::uint32_t k = u.walls[w];
+                const Vector2 x = u.ps.position[k];
+                const bool side = x.x() < 0 || x.x() > u.t.length;
+                if (!side && x.y() < 0 && x.y() > -2 * u.t.dx && x.x() > 0.03 && x.x() < 0.07) {
+                    EXPECT_NEAR(u.ps.p[k], clamped ? 0.0 : -300.0, 1e-6)
+                        << "depth " << depth << ", ghost at " << x.transpose();
+                    EXPECT_EQ(dry[w], 0);
+                    ++bed;
+                }
+                if (side && x.y() > depth + 4 * u.t.dx) { // the support above the water
+                    EXPECT_EQ(dry[w], 1) << x.transpose();
+                    EXPECT_EQ(u.ps.p[k], 0.0);
+                    ++dryAbove;
+                }
+                if (side && x.y() > 0 && x.y() < depth - 4 * u.t.dx) {
+                    EXPECT_EQ(dry[w], 0) << x.transpose();
+                    ++wetSide;
+                }
+            }
+            EXPECT_GT(bed, 10);
+            EXPECT_GT(dryAbove, 10);
+            EXPECT_EQ(wetSide > 0, depth > 0.02);
         }
-        boundaries::WallParams wp;
-        wp.eos.c0 = u.t.fluid.c0;
-        wp.g = Vector2::Zero();
-        wp.separation = separation;
-        std::vector<std::uint8_t> dry;
-        boundaries::updateGhostWalls(u.ps, cells, K, wp, u.walls, &dry);
-        ASSERT_EQ(dry.size(), u.walls.size());
-        int bed = 0, dryAbove = 0, wetSide = 0;
-        for (std::size_t w = 0; w < u.walls.size(); ++w) {
-            const std::uint32_t k = u.walls[w];
-            const Vector2 x = u.ps.position[k];
-            const bool side = x.x() < 0 || x.x() > u.t.length;
-            if (!side && x.y() < 0 && x.x() > 0.03 && x.x() < 0.07) {
-                EXPECT_NEAR(u.ps.p[k], separation ? 0.0 : -300.0, 1e-6) << x.transpose();
-                EXPECT_EQ(dry[w], 0);
-                ++bed;
-            }
-            if (side && x.y() > u.t.depth + 4 * u.t.dx) { // the support above the water
-                EXPECT_EQ(dry[w], 1) << x.transpose();
-                EXPECT_EQ(u.ps.p[k], 0.0);
-                ++dryAbove;
-            }
-            if (side && x.y() > 0.01 && x.y() < 0.03) {
-                EXPECT_EQ(dry[w], 0) << x.transpose();
-                ++wetSide;
-            }
-        }
-        EXPECT_GT(bed, 10);
-        EXPECT_GT(dryAbove, 10);
-        EXPECT_GT(wetSide, 10);
     }
 }
 
-// Wall separation in the scheme: water at -300 Pa and at rest, without gravity. With the
-// paper's walls the bed row's support is complete (the ghosts mirror the water), so the
-// uniform pressure pulls it nowhere; with separation the bed holds nothing under tension
-// and the water's own pull lifts the bed row off it. The interior, a full support of water,
-// feels neither.
-TEST(WcsphScheme, WallSeparationLetsWaterUnderTensionLeaveTheBed) {
-    auto bedRowLift = [](bool separation, double& interior) {
-        UniformTank u = uniformTank(-300);
+// Wall separation in the scheme: water at -300 Pa and at rest, without gravity; the mean
+// vertical acceleration of the bed row (x = 0.03 .. 0.07 m) after one step.
+// - 10 rows deep: the bed row's support is full (water above, the ghosts' image below), so
+//   the uniform pressure pulls it nowhere, with the paper's walls and with separation alike:
+//   water under tension with no air within its support is held by the wall.
+// - 2 rows deep: air is within the support. The paper's walls pull the bed row down onto the
+//   bed (their ghosts carry the water's -300 Pa); with separation the bed holds nothing under
+//   tension and the water's own pull lifts the bed row off it.
+TEST(WcsphScheme, WallSeparationReleasesWaterUnderTensionWhereAirIsNear) {
+    auto bedRow = [](bool separation, double depth) {
+        UniformTank u = uniformTank(-300, depth);
         solvers::SchemeParams p = tankParams(u.t.dx, u.t.fluid.c0, u.box);
         p.g = Vector2::Zero();
         p.diffusion = sph::DensityDiffusion::none;
@@ -1030,32 +1041,25 @@ TEST(WcsphScheme, WallSeparationLetsWaterUnderTensionLeaveTheBed) {
         solvers::WcsphScheme scheme(p, u.ps);
         const double dt = scheme.stableDeltaT(0);
         scheme.step(dt);
-        double bedRow = 0, mid = 0;
-        int nb = 0, nm = 0;
+        double sum = 0;
+        int n = 0;
         for (std::size_t i = 0; i < u.ps.size(); ++i) {
             const Vector2 x = u.ps.position[i];
-            if (u.ps.kind[i] != ParticleKind::fluid || x.x() < 0.03 || x.x() > 0.07) {
-                continue;
-            }
-            if (x.y() < u.t.dx) {
-                bedRow += u.ps.velocity[i].y() / dt;
-                ++nb;
-            } else if (x.y() > 0.015 && x.y() < 0.035) {
-                mid += std::abs(u.ps.velocity[i].y()) / dt;
-                ++nm;
+            if (u.ps.kind[i] == ParticleKind::fluid && x.x() > 0.03 && x.x() < 0.07 &&
+                x.y() < u.t.dx) {
+                sum += u.ps.velocity[i].y() / dt;
+                ++n;
             }
         }
-        interior = mid / nm;
-        return bedRow / nb;
+        return sum / n;
     };
-    double interiorPaper = 0, interiorSeparation = 0;
-    const double paper = bedRowLift(false, interiorPaper);
-    const double separation = bedRowLift(true, interiorSeparation);
     // The pull of 300 Pa over one spacing of water: 300 / (1000 * 0.005) = 60 m/s2 in scale.
-    EXPECT_GT(separation, 5.0) << "bed row acceleration " << separation << " m/s2";
-    EXPECT_LT(std::abs(paper), 0.05 * separation) << "paper's walls: " << paper << " m/s2";
-    EXPECT_LT(interiorPaper, 0.05 * separation);
-    EXPECT_LT(interiorSeparation, 0.05 * separation);
+    const double deepPaper = bedRow(false, 0.05), deepSeparation = bedRow(true, 0.05);
+    const double thinPaper = bedRow(false, 0.01), thinSeparation = bedRow(true, 0.01);
+    EXPECT_LT(std::abs(deepPaper), 0.5) << deepPaper << " m/s2";
+    EXPECT_NEAR(deepSeparation, deepPaper, 1e-9 + 1e-6 * std::abs(deepPaper));
+    EXPECT_LT(thinPaper, -5.0) << "the paper's walls pull the thin layer down: " << thinPaper;
+    EXPECT_GT(thinSeparation, 5.0) << "separation lets it go: " << thinSeparation;
 }
 
 // The still tank with separation on stays at rest: its walls push as before (the bed's
