@@ -14,15 +14,18 @@
 /// with n = (r_I - r_k)/|r_I - r_k| the wall normal into the fluid. A node with no fluid
 /// within the support (dry wall) gets p = 0, rho = rho0, u = 0.
 ///
-/// Separation (sphSchemes walls { separation yes; }, WallParams::separation): the wall
-/// pushes water and never pulls it. A ghost's pressure is not below 0, and a ghost whose
-/// node is dry is marked in 'dry' (one flag per wall of the list) so that the pair loops
-/// give it no volume: its image is air, which a ghost at rest with rho0 would otherwise turn
-/// into a no-slip solid under a jet that leaves the wall (the artificial viscosity acts on
-/// every pair). The third part, no negative fluid pressure on the wall pairs, is the
-/// scheme's (PairLoops::removeWallTension). Without it water clings to a gate's lip under
-/// the -300 Pa the kernel-rounded corner produces, and the jet leaves 20 % too thick
-/// (doc/validation.md, "Sluice gate").
+/// Separation (sphSchemes walls { separation yes; }, WallParams::separation): where air can
+/// reach, the wall pushes water and never pulls it, as at a ventilated gate lip or a sill's
+/// crest. Submerged water under (gauge) tension stays held, as the paper's walls hold it:
+/// there is no air to separate into. At a ghost: a negative pressure becomes 0 where the
+/// node's support holds air (nearAir), and a dry node in the open (its image is air, not a
+/// solid: insideSolid) is flagged in 'dry' (one flag per wall of the list) so that the pair
+/// loops give the ghost no volume: a ghost at rest with rho0 would otherwise act as a
+/// no-slip solid on a jet that leaves the wall (the artificial viscosity acts on every
+/// pair). The third part, no negative fluid pressure on the wall pairs of a particle near
+/// a free surface, is the scheme's (PairLoops::removeWallTension). Without them water
+/// clings to a gate's lip under the -300 Pa the kernel-rounded corner produces, and the jet
+/// leaves 20 % too thick (doc/validation.md, "Sluice gate").
 
 #include "boundaries/walls/GhostPair.hpp"
 #include "core/Types.hpp"

@@ -88,6 +88,18 @@ TankRest tankRest(const ParticleSet& ps, const generation::TankSpec& t) {
     return {std::sqrt(sum2 / n), pBottom / nBottom / (1000 * 9.81 * t.depth)};
 }
 
+/// The tank t run to 0.5 s with the scheme p, walls checked: at rest (RMS velocity below
+/// 2 % of sqrt(g H)) and hydrostatic on the bed (within 5 %).
+void expectTankStaysAtRest(const generation::TankSpec& t, const solvers::SchemeParams& p) {
+    ParticleSet ps = generation::generateTank(t);
+    solvers::WcsphScheme scheme(p, ps);
+    const double time = runTo(scheme, 0.5);
+    scheme.checkWalls(time);
+    const TankRest r = tankRest(ps, t);
+    EXPECT_LT(r.rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << r.rms;
+    EXPECT_NEAR(r.bedPressure, 1.0, 0.05);
+}
+
 /// What the isolated patch's momentum did over 50 steps: |m(50) - m(0)| and the scale
 /// SUM m |u| it is compared with.
 struct MomentumDrift {
@@ -453,16 +465,10 @@ TEST(WcsphScheme, SummationDensityOfALatticeAndOfAStretchedOne) {
 // crosses a wall.
 TEST(WcsphScheme, CoarseHydrostaticTankWithDensityRelaxationStaysAtRest) {
     const generation::TankSpec t = coarseTank();
-    ParticleSet ps = generation::generateTank(t);
     solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
     p.relaxation.time = 0.01;
     p.relaxation.period = 0.001;
-    solvers::WcsphScheme scheme(p, ps);
-    const double time = runTo(scheme, 0.5);
-    scheme.checkWalls(time);
-    const TankRest r = tankRest(ps, t);
-    EXPECT_LT(r.rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << r.rms;
-    EXPECT_NEAR(r.bedPressure, 1.0, 0.05);
+    expectTankStaysAtRest(t, p);
 }
 
 // A loose field: the tank's water spread 4 % apart in each direction at the start, its
@@ -1067,13 +1073,7 @@ TEST(WcsphScheme, WallSeparationReleasesWaterUnderTensionWhereAirIsNear) {
 TEST(WcsphScheme, CoarseHydrostaticTankWithWallSeparationStaysAtRest) {
     generation::TankSpec t = coarseTank();
     t.wallHeight = 2 * t.depth;
-    ParticleSet ps = generation::generateTank(t);
     solvers::SchemeParams p = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
     p.wallSeparation = true;
-    solvers::WcsphScheme scheme(p, ps);
-    const double time = runTo(scheme, 0.5);
-    scheme.checkWalls(time);
-    const TankRest r = tankRest(ps, t);
-    EXPECT_LT(r.rms, 0.02 * std::sqrt(9.81 * t.depth)) << "rms velocity " << r.rms;
-    EXPECT_NEAR(r.bedPressure, 1.0, 0.05);
+    expectTankStaysAtRest(t, p);
 }
