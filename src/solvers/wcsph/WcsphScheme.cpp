@@ -172,13 +172,21 @@ void WcsphScheme::controlTailgate() {
     if (!open_ || !open_->hasTailgate()) {
         return;
     }
-    const Scalar unit = params_.eos.rho0 * params_.dx * params_.dx * 0x1p-24;
+    fluidMass_ = ownedFluidSum(params_.eos.rho0 * params_.dx * params_.dx * 0x1p-24,
+                               [&](std::size_t i) { return ps_.mass[i]; });
+    open_->controlOutflow(fluidMass_);
+}
+
+/// SUM f(i) over the fluid particles this processor owns (not its halo copies), over every
+/// processor, in fixed point (units of 'unit'): integer sums do not depend on the order,
+/// so a decomposed run gives the serial run's sum bit for bit.
+template <class F> Scalar WcsphScheme::ownedFluidSum(Scalar unit, F&& f) {
     const std::vector<std::uint8_t>* halo =
         exchange_ && !exchange_->halo().empty() ? &exchange_->halo() : nullptr;
     std::int64_t sum = 0;
     for (std::size_t i = 0; i < ps_.size(); ++i) {
         if (ps_.kind[i] == ParticleKind::fluid && !(halo && (*halo)[i])) {
-            sum += std::llround(ps_.mass[i] / unit);
+            sum += std::llround(f(i) / unit);
         }
     }
     double total = static_cast<double>(sum);
@@ -186,34 +194,20 @@ void WcsphScheme::controlTailgate() {
         const ScopedTimer t(timers_.exchange);
         exchange_->sumAll(&total, 1);
     }
-    fluidMass_ = total * unit;
-    open_->controlOutflow(fluidMass_);
+    return total * unit;
 }
 
-/// The volume depth of the fluid in the band, summed in fixed point as the tailgate's mass
-/// (units of 2^-24 dx^2), so that a decomposed run sets the serial run's rows bit for bit.
+/// The volume depth of the fluid in the band (units of 2^-24 dx^2, as the tailgate's mass).
 void WcsphScheme::controlInflow() {
     if (!open_ || !open_->hasVariableInflow()) {
         return;
     }
     const boundaries::VariableHeightInflow& v = open_->params().variableHeight;
-    const Scalar unit = params_.dx * params_.dx * 0x1p-24;
-    const std::vector<std::uint8_t>* halo =
-        exchange_ && !exchange_->halo().empty() ? &exchange_->halo() : nullptr;
-    std::int64_t sum = 0;
-    for (std::size_t i = 0; i < ps_.size(); ++i) {
+    const Scalar volume = ownedFluidSum(params_.dx * params_.dx * 0x1p-24, [&](std::size_t i) {
         const Scalar x = ps_.position[i].x();
-        if (ps_.kind[i] == ParticleKind::fluid && x >= v.bandStart && x < v.bandEnd &&
-            !(halo && (*halo)[i])) {
-            sum += std::llround(ps_.mass[i] / ps_.rho[i] / unit);
-        }
-    }
-    double total = static_cast<double>(sum);
-    if (exchange_) {
-        const ScopedTimer t(timers_.exchange);
-        exchange_->sumAll(&total, 1);
-    }
-    open_->controlInflow(total * unit / (v.bandEnd - v.bandStart));
+        return x >= v.bandStart && x < v.bandEnd ? ps_.mass[i] / ps_.rho[i] : 0.0;
+    });
+    open_->controlInflow(volume / (v.bandEnd - v.bandStart));
 }
 
 /// Bin the particles, put them in cell order, list the walls.

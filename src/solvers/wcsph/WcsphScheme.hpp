@@ -104,6 +104,7 @@ private:
     void controlTailgate();
     /// The variable-height inflow: its rows from the water depth downstream (collective).
     void controlInflow();
+    template <class F> Scalar ownedFluidSum(Scalar unit, F&& f);
     /// Run f on every processor; if it threw on any, throw on all (collective), so that no
     /// processor waits for a message from one that stopped.
     template <class F> void collectively(F&& f);
