@@ -65,6 +65,7 @@ public:
     void shifts(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                 Scalar maxSpeed, std::vector<Vector2>& shift,
                 std::vector<Scalar>& divergence) const override {
+        requireFloatCopies(a);
         const auto n = static_cast<std::ptrdiff_t>(a.size());
         shift.resize(a.size());
         shiftSums_.resize(a.size());
@@ -90,7 +91,7 @@ public:
         }
         const BandReach reach{a,         cells,    kind, wallDistance2_.data(), bandBefore_.data(),
                               wallBand2, sumBand2, band * band};
-        const ParticleShifting<Kernel> sums{a,
+        const ParticleShifting<Kernel, single> sums{a,
                                             cells,
                                             kind,
                                             K_,
@@ -123,9 +124,29 @@ public:
             shiftX_[i] = shift[i].x();
             shiftY_[i] = shift[i].y();
         }
+        if constexpr (single) {
+            shiftXf_.assign(a.size() + PairArrays::padding, 0.0f);
+            shiftYf_.assign(a.size() + PairArrays::padding, 0.0f);
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                shiftXf_[i] = static_cast<float>(shiftX_[i]);
+                shiftYf_[i] = static_cast<float>(shiftY_[i]);
+            }
+        }
         shifted_.build(a, a.size(), [&](std::size_t i) { return shiftX_[i] != 0 || shiftY_[i] != 0; });
+        if constexpr (single) {
+            const std::size_t m = shifted_.index.size();
+            shiftedDx_.assign(m + CompactSubset::padding, 0.0f);
+            shiftedDy_.assign(m + CompactSubset::padding, 0.0f);
+            shiftedV_.assign(m + CompactSubset::padding, 0.0f);
+            for (std::size_t k = 0; k < m; ++k) {
+                const std::uint32_t j = shifted_.index[k];
+                shiftedDx_[k] = shiftXf_[j];
+                shiftedDy_[k] = shiftYf_[j];
+                shiftedV_[k] = a.fvol[j];
+            }
+        }
         divergence.resize(a.size());
-        const ShiftDivergence<Kernel> div{a,
+        const ShiftDivergence<Kernel, single> div{a,
                                           cells,
                                           kind,
                                           K_,
@@ -133,7 +154,12 @@ public:
                                           shiftY_.data(),
                                           shifting_.maxVolumeChange,
                                           divergence.data(),
-                                          shifted_};
+                                          shifted_,
+                                          shiftXf_.data(),
+                                          shiftYf_.data(),
+                                          shiftedDx_.data(),
+                                          shiftedDy_.data(),
+                                          shiftedV_.data()};
         shiftDiv_(div, n);
     }
 
@@ -249,14 +275,16 @@ private:
     Scalar h_, c0_, dx_;
     bool compacted_; ///< the float force loop packs the neighbours first (CompactedCandidates.hpp)
     sph::NeighbourLoop<WallDistances> wallDistanceLoop_;
-    sph::NeighbourLoop<ParticleShifting<Kernel>> shiftSumLoop_;
+    sph::NeighbourLoop<ParticleShifting<Kernel, single>> shiftSumLoop_;
     sph::NeighbourLoop<SurfaceBandShift> shiftBand_;
-    sph::NeighbourLoop<ShiftDivergence<Kernel>> shiftDiv_;
+    sph::NeighbourLoop<ShiftDivergence<Kernel, single>> shiftDiv_;
     sph::NeighbourLoop<SummationDensity<Kernel>> summation_;
     Scalar invLattice_; ///< 1 / latticeKernelSum
     /// Scratch of the shifting passes (per particle, reused between steps).
     mutable std::vector<sph::ShiftingSums<Scalar>> shiftSums_;
     mutable std::vector<double> shiftX_, shiftY_;
+    mutable std::vector<float> shiftXf_, shiftYf_; ///< the shift in float (single)
+    mutable std::vector<float> shiftedDx_, shiftedDy_, shiftedV_; ///< of the shifted ones
     mutable CompactSubset walls_, shifted_;  ///< the wall and the shifted particles
     mutable std::vector<std::uint32_t> bandBefore_; ///< band particles before each index
     mutable std::vector<double> wallDistance2_; ///< nearestWall2 of the fluid particles

@@ -9,6 +9,7 @@
 #include "particles/ParticleSet.hpp"
 #include "sph/neighbours/Candidates.hpp"
 #include "sph/neighbours/NeighbourLoop.hpp"
+#include "sph/physics/FluidPair.hpp" // floatCut
 #include "sph/physics/ShiftingPair.hpp"
 
 #include <algorithm>
@@ -153,7 +154,12 @@ struct BandReach {
 /// Pass 1: the sums of every fluid particle over its neighbour candidates; 'gamma' holds the
 /// whole kernel sum (the particle's own W(0) V_i included). Other particles get gamma = 1:
 /// they never count as surface particles.
-template <class Kernel> struct ParticleShifting {
+/// single (sphSchemes pairPrecision single, AVX2): 8 float lanes as the force loop (the
+/// relative positions rounded once from double, PairArrays' float volumes, float kernel and
+/// terms; the lanes added in double). The shift is at most 0.1 dx a step and the surface
+/// test compares gamma with 0.9: float's 6e-8 of the sums changes neither measurably
+/// (doc/performance.md, "Float shifting loops").
+template <class Kernel, bool single = false> struct ParticleShifting {
     using Result = sph::NoResult;
     static constexpr bool hasScalar = true;
     static constexpr std::ptrdiff_t blockSize = 128;
@@ -170,12 +176,31 @@ template <class Kernel> struct ParticleShifting {
     const BandReach* reach = nullptr;
 
     template <int W>
-    [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
-        using T = std::conditional_t<W == 1, double, kernels::simd::Vd<W>>;
+    [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult& r) const {
+        if constexpr (single && W == 4) {
+            runLanes<kernels::simd::Vf<8>>(i0, i1, r);
+        } else {
+            runLanes<std::conditional_t<W == 1, double, kernels::simd::Vd<W>>>(i0, i1, r);
+        }
+    }
+
+    template <class T>
+    [[gnu::always_inline]] void runLanes(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
         namespace simd = kernels::simd;
+        using E = simd::ElementOf<T>;
+        constexpr bool f32 = std::is_same_v<E, float>;
         const Kernel Kl = K; // a local copy: its constants stay in registers
         const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
-        const double* V = a.vol.data();
+        const E* V;
+        E s2;
+        if constexpr (f32) {
+            V = a.fvol.data();
+            s2 = sph::floatCut(Kl.support2());
+        } else {
+            V = a.vol.data();
+            s2 = Kl.support2();
+        }
+        const E Rl = static_cast<E>(R), invWdxl = static_cast<E>(invWdx);
         const Scalar selfW0 = Kl.W(0.0);
         for (std::ptrdiff_t i = i0; i < i1; ++i) {
             if (kind[i] != ParticleKind::fluid) {
@@ -189,20 +214,43 @@ template <class Kernel> struct ParticleShifting {
                 continue;
             }
             const double xi = a.x[i], yi = a.y[i];
+            if (reach != nullptr && !reach->inBand(static_cast<std::size_t>(i))) {
+                // Reached but not in the band: pass 2 reads its kernel sum alone (is it a
+                // surface particle?), so W alone: the same terms as the full sums' gamma,
+                // in the same order, so the same bits.
+                T g{};
+                sph::forEachCandidate<T, true>(
+                    cells, Vector2(xi, yi), xi, yi, pos, s2,
+                    [&](std::uint32_t j, T, T, T r2, auto in) __attribute__((always_inline)) {
+                        g += simd::keep(Kl.WIn(r2) * simd::load<T>(V + j), in);
+                    });
+                sums[i] = sph::ShiftingSums<Scalar>{};
+                if constexpr (f32) {
+                    sums[i].gamma = simd::sumDouble(g);
+                } else {
+                    sums[i].gamma = simd::sum(g);
+                }
+                sums[i].gamma += selfW0 * a.vol[i];
+                continue;
+            }
             sph::ShiftingSums<T> s;
             sph::forEachCandidate<T, true>(
-                cells, Vector2(xi, yi), xi, yi, pos, Kl.support2(),
+                cells, Vector2(xi, yi), xi, yi, pos, s2,
                 [&](std::uint32_t j, T rx, T ry, T r2, auto in) __attribute__((always_inline)) {
                     const T Vj = simd::load<T>(V + j);
                     T Wk, Fk;
                     Kl.WFIn(r2, Wk, Fk);
                     const T WV = simd::keep(Wk * Vj, in);
                     const T FV = simd::keep(Fk * Vj, in);
-                    const T q = simd::keep(Wk * invWdx, in);
-                    sph::shiftingPair(rx, ry, WV, FV, q, R, s);
+                    const T q = simd::keep(Wk * invWdxl, in);
+                    sph::shiftingPair(rx, ry, WV, FV, q, Rl, s);
                 });
-            sums[i] = sph::laneSums(s);
-            sums[i].gamma += selfW0 * V[i];
+            if constexpr (f32) {
+                sums[i] = sph::laneSumsDouble(s);
+            } else {
+                sums[i] = sph::laneSums(s);
+            }
+            sums[i].gamma += selfW0 * a.vol[i];
         }
     }
 };
@@ -273,8 +321,9 @@ struct SurfaceBandShift {
 /// no density. The wall ghosts count, as water that does not shift: a particle shifted onto
 /// the ghost lattice is compressed and pushed back. (Left out, as the mirror of the water,
 /// a Fr1 = 3 jump put a particle through the bed at 0.22 s.)
-/// dx, dy: the shift in two padded arrays (the vector loads read past a range).
-template <class Kernel> struct ShiftDivergence {
+/// dx, dy: the shift in two padded arrays (the vector loads read past a range); single: the
+/// vector loop in 8 float lanes (dxf, dyf: the shift rounded to float), as ParticleShifting.
+template <class Kernel, bool single = false> struct ShiftDivergence {
     using Result = sph::NoResult;
     static constexpr bool hasScalar = true;
     static constexpr std::ptrdiff_t blockSize = 128;
@@ -289,14 +338,45 @@ template <class Kernel> struct ShiftDivergence {
     Scalar* div;      ///< out: div_i (dimensionless), 0 for all but fluid particles
     /// The particles with a non-zero shift (CompactSubset::build).
     const CompactSubset& shifted;
+    const float* dxf = nullptr; ///< with single: dx and dy in float, padded
+    const float* dyf = nullptr;
+    /// With single: the shift and the float volume of the shifted particles, in the order
+    /// of 'shifted' (padded), for the vector form of stillDivergence.
+    const float* shiftedDx = nullptr;
+    const float* shiftedDy = nullptr;
+    const float* shiftedV = nullptr;
 
     template <int W>
-    [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
-        using T = std::conditional_t<W == 1, double, kernels::simd::Vd<W>>;
+    [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult& r) const {
+        if constexpr (single && W == 4) {
+            runLanes<kernels::simd::Vf<8>>(i0, i1, r);
+        } else {
+            runLanes<std::conditional_t<W == 1, double, kernels::simd::Vd<W>>>(i0, i1, r);
+        }
+    }
+
+    template <class T>
+    [[gnu::always_inline]] void runLanes(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult&) const {
         namespace simd = kernels::simd;
+        using E = simd::ElementOf<T>;
+        constexpr bool f32 = std::is_same_v<E, float>;
         const Kernel Kl = K;
         const sph::FlatPositions<double> pos{a.x.data(), a.y.data()};
-        const double* V = a.vol.data();
+        const E* V;
+        const E* sx;
+        const E* sy;
+        E s2;
+        if constexpr (f32) {
+            V = a.fvol.data();
+            sx = dxf;
+            sy = dyf;
+            s2 = sph::floatCut(Kl.support2());
+        } else {
+            V = a.vol.data();
+            sx = dx;
+            sy = dy;
+            s2 = Kl.support2();
+        }
         for (std::ptrdiff_t i = i0; i < i1; ++i) {
             if (kind[i] != ParticleKind::fluid) {
                 div[i] = 0;
@@ -309,21 +389,58 @@ template <class Kernel> struct ShiftDivergence {
             // no shift are skipped; the result is the same but for the sign of a zero,
             // which rho (1 - div) does not see.
             if (dx[i] == 0 && dy[i] == 0) {
-                div[i] = std::clamp(stillDivergence(Kl, xi, yi), -maxDiv, maxDiv);
+                if constexpr (f32) {
+                    div[i] = std::clamp(stillDivergenceLanes<T>(Kl, xi, yi), -maxDiv, maxDiv);
+                } else {
+                    div[i] = std::clamp(stillDivergence(Kl, xi, yi), -maxDiv, maxDiv);
+                }
                 continue;
             }
-            const T dxi = T{} + dx[i], dyi = T{} + dy[i];
+            const T dxi = T{} + sx[i], dyi = T{} + sy[i];
             T s{};
             sph::forEachCandidate<T, true>(
-                cells, Vector2(xi, yi), xi, yi, pos, Kl.support2(),
+                cells, Vector2(xi, yi), xi, yi, pos, s2,
                 [&](std::uint32_t j, T rx, T ry, T r2, auto in) __attribute__((always_inline)) {
                     const T FV = simd::keep(Kl.FIn(r2) * simd::load<T>(V + j), in);
-                    const T ddx = simd::load<T>(dx + j) - dxi;
-                    const T ddy = simd::load<T>(dy + j) - dyi;
+                    const T ddx = simd::load<T>(sx + j) - dxi;
+                    const T ddy = simd::load<T>(sy + j) - dyi;
                     s += (ddx * rx + ddy * ry) * FV;
                 });
-            div[i] = std::clamp(simd::sum(s), -maxDiv, maxDiv);
+            if constexpr (f32) {
+                div[i] = std::clamp(simd::sumDouble(s), -maxDiv, maxDiv);
+            } else {
+                div[i] = std::clamp(simd::sum(s), -maxDiv, maxDiv);
+            }
         }
+    }
+
+    /// stillDivergence in float lanes over the compacted shifted particles of the rows (the
+    /// float path): each row's members are contiguous in 'shifted', so the lanes read them
+    /// with plain loads. The lanes are added in double in a fixed order.
+    template <class T>
+    [[gnu::always_inline]] double stillDivergenceLanes(const Kernel& Kl, double xi, double yi) const {
+        namespace simd = kernels::simd;
+        using E = simd::ElementOf<T>;
+        using I = simd::IntOf<T>;
+        constexpr int W = simd::lanes<T>;
+        std::uint32_t rb[3], re[3];
+        cells.rowRanges(Vector2(xi, yi), rb, re);
+        const E s2 = sph::floatCut(Kl.support2());
+        const T lane = simd::laneNumbers<T>();
+        T s{};
+        for (int row = 0; row < 3; ++row) {
+            const std::uint32_t b = shifted.before[rb[row]], e = shifted.before[re[row]];
+            for (std::uint32_t k = b; k < e; k += W) {
+                const I valid = lane < static_cast<E>(e - k);
+                const T rx = simd::differenceFrom<T>(xi, shifted.x.data() + k);
+                const T ry = simd::differenceFrom<T>(yi, shifted.y.data() + k);
+                const T r2 = rx * rx + ry * ry;
+                const I in = (r2 < s2) & (r2 > E(0)) & valid;
+                const T FV = simd::keep(Kl.FIn(r2) * simd::load<T>(shiftedV + k), in);
+                s += (simd::load<T>(shiftedDx + k) * rx + simd::load<T>(shiftedDy + k) * ry) * FV;
+            }
+        }
+        return simd::sumDouble(s);
     }
 
     /// div_i of a particle that does not shift: only its shifted neighbours give terms

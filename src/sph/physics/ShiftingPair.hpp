@@ -88,6 +88,14 @@ template <class T> [[gnu::always_inline]] inline ShiftingSums<Scalar> laneSums(c
             simd::sum(s.gamma)};
 }
 
+/// The same in double for float lanes (each lane sums in float, the lanes in double).
+template <class T>
+[[gnu::always_inline]] inline ShiftingSums<Scalar> laneSumsDouble(const ShiftingSums<T>& s) {
+    namespace simd = kernels::simd;
+    return {simd::sumDouble(s.gx), simd::sumDouble(s.gy), simd::sumDouble(s.cx),
+            simd::sumDouble(s.cy), simd::sumDouble(s.gamma)};
+}
+
 /// The shift of one particle from its sums: D the diffusion coefficient C Ma (2h)^2 [m2],
 /// selfW = W(0) V_i, maxShift in metres; inBand: the particle lies within the surface band
 /// of a surface particle (only the tangential part is kept, as on the surface itself).

@@ -206,6 +206,8 @@ std::vector<Vector2> shiftsOf(const solvers::SchemeParams& p, ParticleSet& ps) {
     cells.build(ps.position);
     ps.permute(cells.order());
     PairArrays a;
+    a.single = p.singlePairs; // the float loops read the float copies
+    a.rhoRef = p.eos.rho0;
     a.pack(ps);
     std::vector<Vector2> shift;
     std::vector<Scalar> div;
@@ -818,6 +820,69 @@ TEST(WcsphScheme, FloatPairLoopsAgreeWithDouble) {
     EXPECT_LT(da, 4e-5) << da;
     EXPECT_LT(dr, 1e-6 * rMax) << dr; // measured 1.7e-7 of the largest rate
     EXPECT_NEAR(mf.visc, md.visc, 1e-6 * md.visc);
+}
+
+// The shifting passes (solvers/wcsph/ParticleShifting.hpp) in float lanes (pairPrecision
+// single): the shift and the divergence of the density correction as the double loops give
+// them, to float's round-off, on a tank whose particles were moved off the lattice (the
+// shift is then not zero inside the water), for the whole water and for a wall band. The
+// surface test (kernel sum against 0.9) must pick the same particles.
+TEST(WcsphScheme, FloatShiftingLoopsAgreeWithDouble) {
+    if (sph::simdWidth() != 4) {
+        GTEST_SKIP() << "no AVX2: pairPrecision single runs the double loops";
+    }
+    const generation::TankSpec t = coarseTank();
+    ParticleSet ps = generation::generateTank(t);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-0.15 * t.dx, 0.15 * t.dx);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::fluid) {
+            ps.position[i] += Vector2(jitter(rng), jitter(rng));
+        }
+    }
+    for (const double wallBand : {0.0, 1.5}) {
+        solvers::SchemeParams pd = coarseTankParams(false);
+        pd.shifting.active = true;
+        pd.shifting.wallBand = wallBand;
+        pd.singlePairs = false;
+        solvers::SchemeParams pf = pd;
+        pf.singlePairs = true;
+        const auto loopsD = solvers::makePairLoops(pd);
+        const auto loopsF = solvers::makePairLoops(pf);
+        ParticleSet q = ps;
+        CellList cells(pd.lo, pd.hi, loopsD->support() + pd.skin * pd.h, 4);
+        cells.build(q.position);
+        q.permute(cells.order());
+        PairArrays a;
+        a.single = true;
+        a.rhoRef = pd.eos.rho0;
+        a.pack(q);
+        std::vector<Vector2> shiftD, shiftF;
+        std::vector<Scalar> divD, divF;
+        const double maxSpeed = 0.1;
+        loopsD->shifts(a, cells, q.kind.data(), maxSpeed, shiftD, divD);
+        loopsF->shifts(a, cells, q.kind.data(), maxSpeed, shiftF, divF);
+        ASSERT_EQ(shiftD.size(), shiftF.size());
+        double sMax = 0, ds = 0, dMax = 0, dd = 0;
+        std::size_t movedD = 0, movedF = 0;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            sMax = std::max(sMax, shiftD[i].norm());
+            ds = std::max(ds, (shiftD[i] - shiftF[i]).norm());
+            dMax = std::max(dMax, std::abs(divD[i]));
+            dd = std::max(dd, std::abs(divD[i] - divF[i]));
+            movedD += shiftD[i] != Vector2::Zero();
+            movedF += shiftF[i] != Vector2::Zero();
+        }
+        EXPECT_GT(sMax, 1e-4 * t.dx) << "wallBand " << wallBand;
+        EXPECT_GT(dMax, 1e-6) << "wallBand " << wallBand;
+        EXPECT_EQ(movedD, movedF) << "wallBand " << wallBand;
+        // Each shift is a sum of ~46 pair terms of either sign; float's 6e-8 of each term.
+        EXPECT_LT(ds, 1e-5 * sMax) << "wallBand " << wallBand;
+        EXPECT_LT(dd, 1e-4 * dMax) << "wallBand " << wallBand;
+        std::printf("wallBand %.1f: %zu shifted, largest shift %.3g dx, |float - double| %.3g "
+                    "of it; divergence %.3g, |float - double| %.3g of it\n",
+                    wallBand, movedD, sMax / t.dx, ds / sMax, dMax, dd / dMax);
+    }
 }
 
 // The float force loop packs each particle's neighbours before the pair terms
