@@ -20,6 +20,12 @@
 
 namespace wcsph::solvers {
 
+/// The lanes of the shifting loops at the machine's width W (sph::NeighbourLoop): 8 floats
+/// on AVX2 with pairPrecision single (as the force loop), else W doubles (1: the scalar loop).
+template <bool single, int W>
+using ShiftingLanes = std::conditional_t<single && W == 4, kernels::simd::Vf<8>,
+                                         std::conditional_t<W == 1, double, kernels::simd::Vd<W>>>;
+
 /// A subset of the particles, compacted in index order: their positions (padded for the
 /// vector loads) and, through before[i] (the members before index i, n + 1 entries), the
 /// members of any cell-list range [b, e) as the contiguous range [before[b], before[e]).
@@ -177,11 +183,7 @@ template <class Kernel, bool single = false> struct ParticleShifting {
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult& r) const {
-        if constexpr (single && W == 4) {
-            runLanes<kernels::simd::Vf<8>>(i0, i1, r);
-        } else {
-            runLanes<std::conditional_t<W == 1, double, kernels::simd::Vd<W>>>(i0, i1, r);
-        }
+        runLanes<ShiftingLanes<single, W>>(i0, i1, r);
     }
 
     template <class T>
@@ -348,11 +350,7 @@ template <class Kernel, bool single = false> struct ShiftDivergence {
 
     template <int W>
     [[gnu::always_inline]] void run(std::ptrdiff_t i0, std::ptrdiff_t i1, sph::NoResult& r) const {
-        if constexpr (single && W == 4) {
-            runLanes<kernels::simd::Vf<8>>(i0, i1, r);
-        } else {
-            runLanes<std::conditional_t<W == 1, double, kernels::simd::Vd<W>>>(i0, i1, r);
-        }
+        runLanes<ShiftingLanes<single, W>>(i0, i1, r);
     }
 
     template <class T>
