@@ -18,6 +18,7 @@ wcsph_add_benchmark(KernelBench KernelBench.cpp LIBS wcsph_sph)
 wcsph_add_benchmark(NeighbourBench NeighbourBench.cpp LIBS wcsph_sph)
 wcsph_add_benchmark(StepBench StepBench.cpp LIBS wcsph_solvers wcsph_generation)
 wcsph_add_benchmark(PrecisionBench PrecisionBench.cpp LIBS wcsph_solvers wcsph_generation)
+wcsph_add_benchmark(SymmetricPairsBench SymmetricPairsBench.cpp LIBS wcsph_solvers wcsph_generation)
 # Not a *Bench: a driver for peak memory (/usr/bin/time -v), determinism and precision checks.
 add_executable(stepDriver stepDriver.cpp)
 target_link_libraries(stepDriver PRIVATE wcsph_solvers wcsph_generation OpenMP::OpenMP_CXX)
