@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 // The loops are compiled for AVX2 (x86-64-v3) on x86-64 and run only where the CPU has it;
@@ -105,6 +106,29 @@ struct Sums {
     }
 };
 
+/// The j-side sums of the symmetric form in double (the variant that keeps double's
+/// precision for the ~23 terms each particle receives that way).
+struct SumsDouble {
+    std::vector<double> px, py, div, diff;
+    void reset(std::size_t n) {
+        for (auto* v : {&px, &py, &div, &diff}) {
+            v->assign(n + PairArrays::padding, 0.0);
+        }
+    }
+};
+
+/// out[j .. j + 7] += v, in double: the 8 float lanes converted in two halves.
+using D4 = simd::Vd<4>;
+using F4 = simd::Vf<4>;
+[[gnu::always_inline]] inline void addDouble(double* out, T v) {
+    const F4 lo = __builtin_shufflevector(v, v, 0, 1, 2, 3);
+    const F4 hi = __builtin_shufflevector(v, v, 4, 5, 6, 7);
+    const D4 a = simd::load<D4>(out) + __builtin_convertvector(lo, D4);
+    const D4 b = simd::load<D4>(out + 4) + __builtin_convertvector(hi, D4);
+    __builtin_memcpy(out, &a, sizeof(D4));
+    __builtin_memcpy(out + 4, &b, sizeof(D4));
+}
+
 /// The pair terms of i with the lanes j .. j + 7, without the volumes: what both forms share.
 struct PairTerms {
     T tx, ty, d, df; ///< t rIJ F, uIJ . rIJ F, drho (-r^2 F) / (r^2 + eta^2)
@@ -170,8 +194,9 @@ struct PairTerms {
 
 /// The symmetric form: every particle, its own row after itself and the row above; a pair
 /// counts where either side is fluid.
-[[SYMMETRIC_BENCH_TARGET gnu::noinline]] std::uint64_t symmetric(const Setup& s,
-                                                                          Sums& out) {
+template <class Out>
+[[SYMMETRIC_BENCH_TARGET gnu::noinline]] std::uint64_t symmetric(const Setup& s, Out& out) {
+    constexpr bool jDouble = std::is_same_v<Out, SumsDouble>;
     const PairArrays& a = s.a;
     std::uint64_t pairs = 0;
     const T lane = simd::laneNumbers<T>();
@@ -203,21 +228,29 @@ struct PairTerms {
                 dv += q.d * Vj;
                 df += q.df * Vj;
                 // j: grad_j W_ji = -rIJ F, uJI . rJI = uIJ . rIJ, drho changes sign.
-                const T oxj = simd::load<T>(out.px.data() + j) - q.tx * Vi;
-                const T oyj = simd::load<T>(out.py.data() + j) - q.ty * Vi;
-                const T odj = simd::load<T>(out.div.data() + j) + q.d * Vi;
-                const T ofj = simd::load<T>(out.diff.data() + j) - q.df * Vi;
-                __builtin_memcpy(out.px.data() + j, &oxj, sizeof(T));
-                __builtin_memcpy(out.py.data() + j, &oyj, sizeof(T));
-                __builtin_memcpy(out.div.data() + j, &odj, sizeof(T));
-                __builtin_memcpy(out.diff.data() + j, &ofj, sizeof(T));
+                if constexpr (jDouble) {
+                    addDouble(out.px.data() + j, -(q.tx * Vi));
+                    addDouble(out.py.data() + j, -(q.ty * Vi));
+                    addDouble(out.div.data() + j, q.d * Vi);
+                    addDouble(out.diff.data() + j, -(q.df * Vi));
+                } else {
+                    const T oxj = simd::load<T>(out.px.data() + j) - q.tx * Vi;
+                    const T oyj = simd::load<T>(out.py.data() + j) - q.ty * Vi;
+                    const T odj = simd::load<T>(out.div.data() + j) + q.d * Vi;
+                    const T ofj = simd::load<T>(out.diff.data() + j) - q.df * Vi;
+                    __builtin_memcpy(out.px.data() + j, &oxj, sizeof(T));
+                    __builtin_memcpy(out.py.data() + j, &oyj, sizeof(T));
+                    __builtin_memcpy(out.div.data() + j, &odj, sizeof(T));
+                    __builtin_memcpy(out.diff.data() + j, &ofj, sizeof(T));
+                }
                 cnt -= in;
             }
         }
-        out.px[i] += static_cast<float>(simd::sumDouble(px));
-        out.py[i] += static_cast<float>(simd::sumDouble(py));
-        out.div[i] += static_cast<float>(simd::sumDouble(dv));
-        out.diff[i] += static_cast<float>(simd::sumDouble(df));
+        using O = typename decltype(out.px)::value_type;
+        out.px[i] += static_cast<O>(simd::sumDouble(px));
+        out.py[i] += static_cast<O>(simd::sumDouble(py));
+        out.div[i] += static_cast<O>(simd::sumDouble(dv));
+        out.diff[i] += static_cast<O>(simd::sumDouble(df));
         pairs += static_cast<std::uint64_t>(simd::sum(cnt));
     }
     return pairs;
@@ -225,16 +258,17 @@ struct PairTerms {
 
 /// The largest difference of the two forms over the fluid particles, relative to the
 /// largest |sum| of each quantity.
-double largestDifference(const Setup& s, const Sums& g, const Sums& y) {
+template <class Y> double largestDifference(const Setup& s, const Sums& g, const Y& y) {
     double worst = 0;
     const std::vector<float>* gs[4] = {&g.px, &g.py, &g.div, &g.diff};
-    const std::vector<float>* ys[4] = {&y.px, &y.py, &y.div, &y.diff};
+    const decltype(y.px)* ys[4] = {&y.px, &y.py, &y.div, &y.diff};
     for (int q = 0; q < 4; ++q) {
         double big = 0, diff = 0;
         for (std::size_t i = 0; i < s.n; ++i) {
             if (s.ps.kind[i] == ParticleKind::fluid) {
-                big = std::max(big, std::abs(static_cast<double>((*gs[q])[i])));
-                diff = std::max(diff, std::abs(static_cast<double>((*gs[q])[i] - (*ys[q])[i])));
+                const double gi = (*gs[q])[i], yi = static_cast<double>((*ys[q])[i]);
+                big = std::max(big, std::abs(gi));
+                diff = std::max(diff, std::abs(gi - yi));
             }
         }
         worst = std::max(worst, big > 0 ? diff / big : diff);
@@ -242,7 +276,8 @@ double largestDifference(const Setup& s, const Sums& g, const Sums& y) {
     return worst;
 }
 
-void run(benchmark::State& state, bool sym) {
+/// form: 0 gather, 1 symmetric (j side in float), 2 symmetric (j side in double).
+void run(benchmark::State& state, int form) {
 #if SYMMETRIC_BENCH_X86
     if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) {
         state.SkipWithError("needs AVX2 and FMA");
@@ -251,28 +286,41 @@ void run(benchmark::State& state, bool sym) {
 #endif
     const Setup s = makeSetup(state.range(0));
     Sums g, y;
+    SumsDouble yd;
     g.reset(s.n);
     y.reset(s.n);
+    yd.reset(s.n);
     const std::uint64_t gp = gather(s, g);
     const std::uint64_t sp = symmetric(s, y);
+    symmetric(s, yd);
     Sums out;
+    SumsDouble outD;
     for (auto _ : state) {
-        out.reset(s.n);
-        benchmark::DoNotOptimize(sym ? symmetric(s, out) : gather(s, out));
-        benchmark::DoNotOptimize(out.px.data());
+        if (form == 2) {
+            outD.reset(s.n);
+            benchmark::DoNotOptimize(symmetric(s, outD));
+            benchmark::DoNotOptimize(outD.px.data());
+        } else {
+            out.reset(s.n);
+            benchmark::DoNotOptimize(form == 1 ? symmetric(s, out) : gather(s, out));
+            benchmark::DoNotOptimize(out.px.data());
+        }
     }
     // The gather counts a fluid-fluid pair twice (once from each side) and a pair of a fluid
     // particle with a wall or buffer particle once; the symmetric form counts each once.
     state.counters["interactions (gather)"] = static_cast<double>(gp);
     state.counters["pairs (symmetric)"] = static_cast<double>(sp);
     state.counters["max rel diff"] = largestDifference(s, g, y);
+    state.counters["max rel diff, j double"] = largestDifference(s, g, yd);
 }
 
-void BM_GatherPairs(benchmark::State& state) { run(state, false); }
-void BM_SymmetricPairs(benchmark::State& state) { run(state, true); }
+void BM_GatherPairs(benchmark::State& state) { run(state, 0); }
+void BM_SymmetricPairs(benchmark::State& state) { run(state, 1); }
+void BM_SymmetricPairsDoubleJ(benchmark::State& state) { run(state, 2); }
 
 BENCHMARK(BM_GatherPairs)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SymmetricPairs)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SymmetricPairsDoubleJ)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
