@@ -166,6 +166,25 @@ void PairArrays::pack(const ParticleSet& ps) {
     }
 }
 
+void PairArrays::packPositions(const ParticleSet& ps) {
+    const std::size_t n = ps.size();
+    if (n != size() || (single && fvol.size() != x.size())) {
+        pack(ps);
+        return;
+    }
+    const auto sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (sn > 2048)
+    for (std::ptrdiff_t i = 0; i < sn; ++i) {
+        x[i] = ps.position[i].x();
+        y[i] = ps.position[i].y();
+        // The same expressions as copyState, so the same values as a full pack.
+        vol[i] = ps.mass[i] / ps.rho[i];
+        if (single) {
+            fvol[i] = static_cast<float>(vol[i]);
+        }
+    }
+}
+
 void PairArrays::packNonWall(const ParticleSet& ps) {
     const std::size_t n = ps.size();
     NonWall& w = nonWall;

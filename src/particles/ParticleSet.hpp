@@ -108,6 +108,10 @@ struct PairArrays {
     std::size_t size() const { return x.empty() ? 0 : x.size() - padding; }
     /// Copy every particle of 'ps' (parallel over particles).
     void pack(const ParticleSet& ps);
+    /// Positions and volumes only (x, y, vol and, with 'single', fvol), as pack() fills them;
+    /// the other fields keep the last pack's values. For passes that read nothing else
+    /// (particle shifting). A particle count that differs from the last pack's packs all.
+    void packPositions(const ParticleSet& ps);
     /// Copy u, rho, p and the volumes of the listed particles only (after a wall update);
     /// where zeroVolume[w] is set (walls with separation whose node is dry: GhostWalls.hpp)
     /// particle which[w] gets no volume, so that no pair loop sees it.

@@ -332,7 +332,7 @@ void WcsphScheme::shiftParticles() {
         exchange_->refreshHalo(ps_); // the shifts read the neighbours at t^{n+1}
     }
     const ScopedTimer timer(timers_.shifting);
-    pairs_.pack(ps_);
+    pairs_.packPositions(ps_); // the shifting passes read positions and volumes only
     loops_->shifts(pairs_, cells_, ps_.kind.data(), info_.maxSpeed, shift_, shiftDivergence_);
     for (std::size_t i = 0; i < ps_.size(); ++i) {
         ps_.position[i] += shift_[i];

@@ -217,3 +217,49 @@ TEST(ParticleSet, CheckConsistentNamesTheField) {
 }
 
 } // namespace
+
+// PairArrays::packPositions (the shifting pass's pack): positions and volumes as a full pack
+// gives them, the other fields left as the last pack left them; a particle count that
+// differs from the last pack's packs everything.
+TEST(PairArrays, PackPositionsRefreshesPositionsAndVolumesOnly) {
+    using wcsph::PairArrays;
+    for (const bool single : {false, true}) {
+        SCOPED_TRACE(single ? "single" : "double");
+        ParticleSet s = numberedSet(13);
+        PairArrays a;
+        a.single = single;
+        a.rhoRef = 1000;
+        a.pack(s);
+        const PairArrays before = a;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            s.position[i] += Vector2(0.25, -0.5);
+            s.rho[i] += 3.0;
+            s.velocity[i] = Vector2(-1.0, 2.0);
+            s.p[i] = 123.0;
+        }
+        a.packPositions(s);
+        PairArrays full;
+        full.single = single;
+        full.rhoRef = 1000;
+        full.pack(s);
+        ASSERT_EQ(a.size(), s.size());
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            EXPECT_EQ(a.x[i], full.x[i]);
+            EXPECT_EQ(a.y[i], full.y[i]);
+            EXPECT_EQ(a.vol[i], full.vol[i]);
+            EXPECT_EQ(a.ux[i], before.ux[i]); // not refreshed
+            EXPECT_EQ(a.p[i], before.p[i]);
+            EXPECT_NE(a.p[i], full.p[i]);
+            if (single) {
+                EXPECT_EQ(a.fvol[i], full.fvol[i]);
+                EXPECT_EQ(a.fp[i], before.fp[i]);
+            }
+        }
+        s.add(Vector2(50, 1), Vector2(0, 0), 1000, 0, 0.1, ParticleKind::fluid, 999,
+              Vector2(0, 0));
+        a.packPositions(s);
+        ASSERT_EQ(a.size(), s.size());
+        EXPECT_EQ(a.p[s.size() - 1], 0.0);
+        EXPECT_EQ(a.p[0], 123.0); // a full pack
+    }
+}
