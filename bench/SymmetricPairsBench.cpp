@@ -72,7 +72,7 @@ Setup makeSetup(std::int64_t nFluid) {
     }
     const solvers::SchemeParams& p = ch.params;
     s.K = kernels::RenormalisedGaussian(p.h);
-    s.cells = CellList(p.lo, p.hi, s.K.support() + p.skin * p.h);
+    s.cells = CellList(p.lo, p.hi, s.K.support() + p.skin * p.h, 4); // the solver's xSplit
     s.cells.build(s.ps.position);
     s.ps.permute(s.cells.order());
     s.a.single = true;
