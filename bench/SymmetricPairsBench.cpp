@@ -152,6 +152,52 @@ struct PairTerms {
     return {tF * rx, tF * ry, ur * F, drho * (-(r2 * F)) * inv};
 }
 
+/// The candidates j .. j + 7 of a range ending at 'end', seen from (xi, yi): relative
+/// positions, r^2 and the mask of the lanes within the support (i itself excluded).
+struct Lanes {
+    T rx, ry, r2;
+    I in;
+};
+[[gnu::always_inline]] inline Lanes lanesAt(const Setup& s, double xi, double yi, std::uint32_t j,
+                                            std::uint32_t end, T lane) {
+    const I valid = lane < static_cast<float>(end - j);
+    const T rx = simd::differenceFrom<T>(xi, s.a.x.data() + j);
+    const T ry = simd::differenceFrom<T>(yi, s.a.y.data() + j);
+    const T r2 = rx * rx + ry * ry;
+    return {rx, ry, r2, (r2 < s.c.s2) & (r2 > 0.0f) & valid};
+}
+
+/// Particle i's side: its state and its lane sums, both forms alike.
+struct ISide {
+    double xi, yi;
+    float ux, uy, drho, p;
+    T px{}, py{}, dv{}, df{};
+    I cnt{};
+
+    ISide(const PairArrays& a, std::size_t i)
+        : xi(a.x[i]), yi(a.y[i]), ux(a.fux[i]), uy(a.fuy[i]), drho(a.fdrho[i]), p(a.fp[i]) {}
+
+    [[gnu::always_inline]] PairTerms terms(const Setup& s, std::uint32_t j, const Lanes& l) const {
+        return pairTerms(s, ux, uy, drho, p, j, l.rx, l.ry, l.r2, l.in);
+    }
+    [[gnu::always_inline]] void add(const PairTerms& q, T Vj, I in) {
+        px += q.tx * Vj;
+        py += q.ty * Vj;
+        dv += q.d * Vj;
+        df += q.df * Vj;
+        cnt -= in;
+    }
+    /// Adds the lane sums to particle i's entries of out (float or double); the pair count.
+    template <class Out> [[gnu::always_inline]] std::uint64_t addTo(Out& out, std::size_t i) const {
+        using O = typename decltype(out.px)::value_type;
+        out.px[i] += static_cast<O>(simd::sumDouble(px));
+        out.py[i] += static_cast<O>(simd::sumDouble(py));
+        out.div[i] += static_cast<O>(simd::sumDouble(dv));
+        out.diff[i] += static_cast<O>(simd::sumDouble(df));
+        return static_cast<std::uint64_t>(simd::sum(cnt));
+    }
+};
+
 /// The gather form over the fluid particles: three row ranges per particle.
 [[SYMMETRIC_BENCH_TARGET gnu::noinline]] std::uint64_t gather(const Setup& s, Sums& out) {
     const PairArrays& a = s.a;
@@ -161,33 +207,16 @@ struct PairTerms {
         if (s.ps.kind[i] != ParticleKind::fluid) {
             continue;
         }
-        const double xi = a.x[i], yi = a.y[i];
-        const float uxi = a.fux[i], uyi = a.fuy[i], ri = a.fdrho[i], pi = a.fp[i];
+        ISide si(a, i);
         std::uint32_t rb[3], re[3];
-        s.cells.rowRanges(Vector2(xi, yi), rb, re);
-        T px{}, py{}, dv{}, df{};
-        I cnt{};
+        s.cells.rowRanges(Vector2(si.xi, si.yi), rb, re);
         for (int row = 0; row < 3; ++row) {
             for (std::uint32_t j = rb[row]; j < re[row]; j += 8) {
-                const I valid = lane < static_cast<float>(re[row] - j);
-                const T rx = simd::differenceFrom<T>(xi, a.x.data() + j);
-                const T ry = simd::differenceFrom<T>(yi, a.y.data() + j);
-                const T r2 = rx * rx + ry * ry;
-                const I in = (r2 < s.c.s2) & (r2 > 0.0f) & valid;
-                const PairTerms q = pairTerms(s, uxi, uyi, ri, pi, j, rx, ry, r2, in);
-                const T Vj = simd::load<T>(a.fvol.data() + j);
-                px += q.tx * Vj;
-                py += q.ty * Vj;
-                dv += q.d * Vj;
-                df += q.df * Vj;
-                cnt -= in;
+                const Lanes l = lanesAt(s, si.xi, si.yi, j, re[row], lane);
+                si.add(si.terms(s, j, l), simd::load<T>(a.fvol.data() + j), l.in);
             }
         }
-        out.px[i] = static_cast<float>(simd::sumDouble(px));
-        out.py[i] = static_cast<float>(simd::sumDouble(py));
-        out.div[i] = static_cast<float>(simd::sumDouble(dv));
-        out.diff[i] = static_cast<float>(simd::sumDouble(df));
-        pairs += static_cast<std::uint64_t>(simd::sum(cnt));
+        pairs += si.addTo(out, i);
     }
     return pairs;
 }
@@ -201,32 +230,21 @@ template <class Out>
     std::uint64_t pairs = 0;
     const T lane = simd::laneNumbers<T>();
     for (std::size_t i = 0; i < s.n; ++i) {
-        const double xi = a.x[i], yi = a.y[i];
-        const float uxi = a.fux[i], uyi = a.fuy[i], ri = a.fdrho[i], pi = a.fp[i];
+        ISide si(a, i);
         const float Vi = a.fvol[i];
         const bool fluidI = s.fluid[i] > 0;
         std::uint32_t rb[3], re[3];
-        s.cells.rowRanges(Vector2(xi, yi), rb, re);
+        s.cells.rowRanges(Vector2(si.xi, si.yi), rb, re);
         const std::uint32_t begin[2] = {static_cast<std::uint32_t>(i + 1), rb[2]};
         const std::uint32_t end[2] = {re[1], re[2]};
-        T px{}, py{}, dv{}, df{};
-        I cnt{};
         for (int r = 0; r < 2; ++r) {
             for (std::uint32_t j = begin[r]; j < end[r]; j += 8) {
-                const I valid = lane < static_cast<float>(end[r] - j);
-                const T rx = simd::differenceFrom<T>(xi, a.x.data() + j);
-                const T ry = simd::differenceFrom<T>(yi, a.y.data() + j);
-                const T r2 = rx * rx + ry * ry;
-                I in = (r2 < s.c.s2) & (r2 > 0.0f) & valid;
+                Lanes l = lanesAt(s, si.xi, si.yi, j, end[r], lane);
                 if (!fluidI) {
-                    in = in & (simd::load<T>(s.fluid.data() + j) > 0.0f);
+                    l.in = l.in & (simd::load<T>(s.fluid.data() + j) > 0.0f);
                 }
-                const PairTerms q = pairTerms(s, uxi, uyi, ri, pi, j, rx, ry, r2, in);
-                const T Vj = simd::load<T>(a.fvol.data() + j);
-                px += q.tx * Vj;
-                py += q.ty * Vj;
-                dv += q.d * Vj;
-                df += q.df * Vj;
+                const PairTerms q = si.terms(s, j, l);
+                si.add(q, simd::load<T>(a.fvol.data() + j), l.in);
                 // j: grad_j W_ji = -rIJ F, uJI . rJI = uIJ . rIJ, drho changes sign.
                 if constexpr (jDouble) {
                     addDouble(out.px.data() + j, -(q.tx * Vi));
@@ -243,15 +261,9 @@ template <class Out>
                     __builtin_memcpy(out.div.data() + j, &odj, sizeof(T));
                     __builtin_memcpy(out.diff.data() + j, &ofj, sizeof(T));
                 }
-                cnt -= in;
             }
         }
-        using O = typename decltype(out.px)::value_type;
-        out.px[i] += static_cast<O>(simd::sumDouble(px));
-        out.py[i] += static_cast<O>(simd::sumDouble(py));
-        out.div[i] += static_cast<O>(simd::sumDouble(dv));
-        out.diff[i] += static_cast<O>(simd::sumDouble(df));
-        pairs += static_cast<std::uint64_t>(simd::sum(cnt));
+        pairs += si.addTo(out, i);
     }
     return pairs;
 }
