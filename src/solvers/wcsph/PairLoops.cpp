@@ -117,17 +117,18 @@ public:
             divergence.clear();
             return;
         }
-        // The shift as two padded arrays for the vector loads of the divergence pass.
+        // The shift as two padded arrays for the vector loads of the divergence pass (and in
+        // float for the float lanes).
         shiftX_.assign(a.size() + PairArrays::padding, 0.0);
         shiftY_.assign(a.size() + PairArrays::padding, 0.0);
-        for (std::size_t i = 0; i < a.size(); ++i) {
-            shiftX_[i] = shift[i].x();
-            shiftY_[i] = shift[i].y();
-        }
         if constexpr (single) {
             shiftXf_.assign(a.size() + PairArrays::padding, 0.0f);
             shiftYf_.assign(a.size() + PairArrays::padding, 0.0f);
-            for (std::size_t i = 0; i < a.size(); ++i) {
+        }
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            shiftX_[i] = shift[i].x();
+            shiftY_[i] = shift[i].y();
+            if constexpr (single) {
                 shiftXf_[i] = static_cast<float>(shiftX_[i]);
                 shiftYf_[i] = static_cast<float>(shiftY_[i]);
             }
