@@ -146,6 +146,7 @@ void SolverOutput::printSetup() const {
               << (sp.wallSeparation ? " with separation (the walls never pull)" : "")
               << (sp.singleFields ? ", fields U rho p in single precision" : "")
               << (sp.singlePairs ? ", float pair loops" : ", double pair loops")
+              << (sp.singlePairs && sp.symmetricPairs ? " (symmetric pairs)" : "")
               << (sp.shifting.active ? ", particle shifting sun2017 (C = " +
                                            showNumber(sp.shifting.coefficient) +
                                            (sp.shifting.wallBand > 0

@@ -126,7 +126,7 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     const auto schemes = io::Dictionary::read(caseFile(caseDir, "system/sphSchemes"));
     schemes.checkKeys({"kernel", "hByDx", "cfl", "viscosity", "densityDiffusion", "walls",
                        "densityBand", "skin", "writeVTK", "wallCheckInterval",
-                       "fieldPrecision", "pairPrecision", "shifting", "densityRelaxation"});
+                       "fieldPrecision", "pairPrecision", "pairLoop", "shifting", "densityRelaxation"});
 
     solvers::SchemeParams& p = s.scheme;
     p.kernel = getEnumOrDefault<kernels::KernelType>(
@@ -242,6 +242,10 @@ Settings readSettings(const std::filesystem::path& caseDir, const io::Dictionary
     // Arithmetic of the AVX2 force and wall loops (doc/performance.md, "Float pair loop").
     p.singlePairs = getEnumOrDefault<bool>(schemes, "pairPrecision",
                                            {{"double", false}, {"single", true}}, p.singlePairs);
+    // The form of the float force loop (doc/performance.md, "Symmetric pairs").
+    p.symmetricPairs = getEnumOrDefault<bool>(schemes, "pairLoop",
+                                              {{"gather", false}, {"symmetric", true}},
+                                              p.symmetricPairs);
     s.writeVTK = schemes.getOrDefault<bool>("writeVTK", false);
 
     const io::Dictionary& domain = particles.subDict("domain");

@@ -4,9 +4,11 @@
 #include "core/Error.hpp"
 #include "solvers/wcsph/ParticleShifting.hpp"
 #include "solvers/wcsph/SummationDensity.hpp"
+#include "solvers/wcsph/SymmetricForces.hpp"
 #include "sph/neighbours/NeighbourLoop.hpp"
 
 #include <cstdlib>
+#include <omp.h>
 #include <string_view>
 
 namespace wcsph::solvers {
@@ -44,15 +46,78 @@ public:
     explicit KernelPairLoops(const SchemeParams& p)
         : K_(p.h), fc_(fluidPairParams(p, K_.support2())), wp_{p.eos, p.g, p.slip, 0.1, p.wallSeparation, 0.5625 * p.dx * p.dx},
           shifting_(p.shifting), h_(p.h), c0_(p.eos.c0), dx_(p.dx),
-          compacted_(compactedFloatLoops()), invLattice_(1.0 / latticeKernelSum(K_, p.dx)) {}
+          compacted_(compactedFloatLoops()), invLattice_(1.0 / latticeKernelSum(K_, p.dx)),
+          symmetric_(single && p.symmetricPairs && WCSPH_SYMMETRIC_PAIRS && sph::simdWidth() == 4) {}
 
     ForceMax forces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
                     sph::ParticleRates& rates) const override {
         requireFloatCopies(a);
+#if WCSPH_SYMMETRIC_PAIRS
+        if (symmetric_) {
+            return symmetricForces(a, cells, kind, rates);
+        }
+#endif
         const FluidForces<Kernel, single> body{a,   cells, kind, K_, fc_, rates.acceleration.data(),
                                                rates.densityRate.data(), compacted_};
         return force_(body, static_cast<std::ptrdiff_t>(a.size()));
     }
+
+#if WCSPH_SYMMETRIC_PAIRS
+    /// SymmetricForces.hpp: the j sums zeroed, the chunks of one colour, then of the other
+    /// (a barrier between: chunks of different colours write the same sums), then the rates.
+    /// Each thread takes one contiguous run of a colour's chunks, cut at equal particle
+    /// counts: neighbouring chunks of one colour write sums a few particles apart, and taken
+    /// by two threads at once they would share cache lines (a dynamic schedule ran the
+    /// fullJump tutorial 1.2 times slower at 2 threads than the gather form). Which thread
+    /// runs a chunk does not change the result.
+    ForceMax symmetricForces(const PairArrays& a, const CellList& cells, const ParticleKind* kind,
+                             sph::ParticleRates& rates) const {
+        const auto n = static_cast<std::ptrdiff_t>(a.size());
+        symmetricSums_.resize(a.size());
+        const SymmetricForces<Kernel> body{a,   cells, kind, K_, fc_, rates.acceleration.data(),
+                                           rates.densityRate.data(), symmetricSums_};
+        body.preparePadding();
+        const int chunks = body.chunks();
+        // The particles before each chunk of its colour (chunk k is the (k / 2)-th of colour k % 2).
+        chunkBefore_.assign(static_cast<std::size_t>(chunks), 0);
+        std::uint64_t colourTotal[2] = {0, 0};
+        for (int k = 0; k < chunks; ++k) {
+            chunkBefore_[static_cast<std::size_t>(k)] = colourTotal[k % 2];
+            colourTotal[k % 2] += body.chunkParticles(k);
+        }
+        constexpr std::ptrdiff_t block = 1024;
+        ForceMax total;
+#pragma omp parallel if (n > 4 * block)
+        {
+            ForceMax local;
+#pragma omp for schedule(static)
+            for (std::ptrdiff_t b = 0; b < n; b += block) {
+                body.prepare(b, std::min(n, b + block));
+            }
+            const auto threads = static_cast<std::uint64_t>(omp_get_num_threads());
+            const auto t = static_cast<std::uint64_t>(omp_get_thread_num());
+            for (int colour = 0; colour < 2; ++colour) {
+                // The chunks of this colour whose first particle lies in thread t's share.
+                const std::uint64_t all = colourTotal[colour];
+                for (int k = colour; k < chunks; k += 2) {
+                    const std::uint64_t at = chunkBefore_[static_cast<std::size_t>(k)];
+                    if (at * threads >= t * all && (at * threads < (t + 1) * all ||
+                                                    (t + 1 == threads))) {
+                        body.runChunk(k, local);
+                    }
+                }
+#pragma omp barrier
+            }
+#pragma omp for schedule(static)
+            for (std::ptrdiff_t b = 0; b < n; b += block) {
+                body.finish(b, std::min(n, b + block), local);
+            }
+#pragma omp critical(wcsphSymmetricForces)
+            total.merge(local);
+        }
+        return total;
+    }
+#endif
 
     void walls(ParticleSet& ps, const PairArrays& a, const CellList& cells,
                const std::vector<std::uint32_t>& walls, std::uint8_t* dry) const override {
@@ -281,6 +346,11 @@ private:
     sph::NeighbourLoop<ShiftDivergence<Kernel, single>> shiftDiv_;
     sph::NeighbourLoop<SummationDensity<Kernel>> summation_;
     Scalar invLattice_; ///< 1 / latticeKernelSum
+    bool symmetric_; ///< the force loop in symmetric form (SymmetricForces.hpp)
+#if WCSPH_SYMMETRIC_PAIRS
+    mutable SymmetricSums symmetricSums_;
+    mutable std::vector<std::uint64_t> chunkBefore_; ///< particles before a chunk, per colour
+#endif
     /// Scratch of the shifting passes (per particle, reused between steps).
     mutable std::vector<sph::ShiftingSums<Scalar>> shiftSums_;
     mutable std::vector<double> shiftX_, shiftY_;

@@ -62,6 +62,10 @@ struct SchemeParams {
     /// figures (doc/performance.md, "Float pair loop"). CPUs without AVX2 run the double loops
     /// either way.
     bool singlePairs = true;
+    /// sphSchemes 'pairLoop symmetric': with singlePairs on AVX2, the force loop evaluates
+    /// each pair once and applies it to both particles (SymmetricForces.hpp); 'gather' (or
+    /// without AVX2, or with double pairs): each particle sums all its neighbours.
+    bool symmetricPairs = true;
     /// sphSchemes shifting: particle shifting after the corrector (off by default).
     sph::ShiftingParams shifting;
     DensityRelaxation relaxation;

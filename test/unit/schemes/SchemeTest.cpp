@@ -9,6 +9,7 @@
 #include "sph/physics/FluidPair.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -771,6 +772,7 @@ TEST(WcsphScheme, FloatPairLoopsAgreeWithDouble) {
     pd.singlePairs = false;
     solvers::SchemeParams pf = pd;
     pf.singlePairs = true;
+    pf.symmetricPairs = false; // the gather form (SymmetricPairsAgreeWithGather: the other)
     const auto loopsD = solvers::makePairLoops(pd);
     const auto loopsF = solvers::makePairLoops(pf);
     CellList cells(pd.lo, pd.hi, loopsD->support() + pd.skin * pd.h, 4);
@@ -820,6 +822,126 @@ TEST(WcsphScheme, FloatPairLoopsAgreeWithDouble) {
     EXPECT_LT(da, 4e-5) << da;
     EXPECT_LT(dr, 1e-6 * rMax) << dr; // measured 1.7e-7 of the largest rate
     EXPECT_NEAR(mf.visc, md.visc, 1e-6 * md.visc);
+}
+
+// sphSchemes pairLoop symmetric (solvers/wcsph/SymmetricForces.hpp): each pair once, its
+// terms applied to both particles. On a tank 1 m long and 0.1 m deep (5000 particles, the
+// loop runs parallel) with random velocities and pressures, its particles moved by up to
+// 0.04 h after the cells were built (the pairs must come from the cells the particles are
+// stored in, not from their current cells), and with the fluid at x > 0.7 m marked as not
+// owned (the halo of a decomposed run: its sums dropped, its state still seen):
+//  - the same interactions and the same largest pi as the float gather loop (the same float
+//    r^2 from either side of a pair);
+//  - the rates of the owned fluid as the double gather loop gives them, within float's
+//    round-off (the j side sums about 23 terms in float, the gather's lanes about 6);
+//  - not owned particles get zero rates;
+//  - bitwise the same with 1, 2 and 3 threads (the two colours of chunks).
+TEST(WcsphScheme, SymmetricPairsAgreeWithGather) {
+    if (sph::simdWidth() != 4) {
+        GTEST_SKIP() << "no AVX2: the symmetric loop needs the float lanes";
+    }
+    generation::TankSpec t;
+    t.dx = 0.005;
+    t.length = 1.0;
+    t.depth = 0.1;
+    t.fluid.c0 = 10 * std::sqrt(9.81 * t.depth);
+    ParticleSet ps = generation::generateTank(t);
+    solvers::SchemeParams pd = tankParams(t.dx, t.fluid.c0, generation::tankDomain(t));
+    pd.singlePairs = false;
+    solvers::SchemeParams pg = pd;
+    pg.singlePairs = true;
+    pg.symmetricPairs = false;
+    solvers::SchemeParams pt = pg;
+    pt.symmetricPairs = true;
+    const auto loopsD = solvers::makePairLoops(pd);
+    const auto loopsG = solvers::makePairLoops(pg);
+    const auto loopsS = solvers::makePairLoops(pt);
+    CellList cells(pd.lo, pd.hi, loopsD->support() + pd.skin * pd.h, 4);
+    cells.build(ps.position);
+    ps.permute(cells.order());
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> du(-0.05, 0.05), dp(-30.0, 30.0), dr(-1.0, 1.0);
+    std::vector<ParticleKind> own = ps.kind;
+    std::size_t notOwned = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != ParticleKind::fluid) {
+            continue;
+        }
+        ps.velocity[i] = Vector2(du(rng), du(rng));
+        ps.p[i] += dp(rng);
+        ps.rho[i] += 0.01 * dp(rng);
+        ps.position[i] += 0.04 * pd.h * Vector2(dr(rng), dr(rng)).normalized();
+        if (ps.position[i].x() > 0.7) {
+            own[i] = ParticleKind::wall;
+            ++notOwned;
+        }
+    }
+    std::vector<std::uint32_t> walls;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::wall) {
+            walls.push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    PairArrays a;
+    a.single = true;
+    a.rhoRef = pd.eos.rho0;
+    a.pack(ps);
+    loopsD->walls(ps, a, cells, walls);
+    a.pack(ps);
+    ASSERT_GT(ps.size(), 4096u); // the parallel loop (SymmetricForces: 4 blocks of 1024)
+    ASSERT_GT(notOwned, 500u);
+
+    sph::ParticleRates rd, rg, rs;
+    for (auto* r : {&rd, &rg, &rs}) {
+        r->resize(ps.size());
+    }
+    const solvers::ForceMax md = loopsD->forces(a, cells, own.data(), rd);
+    const solvers::ForceMax mg = loopsG->forces(a, cells, own.data(), rg);
+    const solvers::ForceMax ms = loopsS->forces(a, cells, own.data(), rs);
+    EXPECT_EQ(ms.count, mg.count) << "each pair within the support exactly once";
+    EXPECT_GT(ms.count, 40u * (ps.size() / 2));
+    EXPECT_EQ(ms.visc, mg.visc);
+    EXPECT_NEAR(ms.a2, md.a2, 1e-5 * md.a2);
+    EXPECT_DOUBLE_EQ(ms.u2, md.u2);
+    double daS = 0, daG = 0, drS = 0, drG = 0, rMax = 0;
+    std::size_t zero = 0, owned = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (own[i] != ParticleKind::fluid) {
+            zero += rs.acceleration[i].squaredNorm() == 0 && rs.densityRate[i] == 0 ? 1 : 0;
+            continue;
+        }
+        ++owned;
+        daS = std::max(daS, (rd.acceleration[i] - rs.acceleration[i]).norm());
+        daG = std::max(daG, (rd.acceleration[i] - rg.acceleration[i]).norm());
+        drS = std::max(drS, std::abs(rd.densityRate[i] - rs.densityRate[i]));
+        drG = std::max(drG, std::abs(rd.densityRate[i] - rg.densityRate[i]));
+        rMax = std::max(rMax, std::abs(rd.densityRate[i]));
+    }
+    EXPECT_EQ(zero, ps.size() - owned);
+    // Measured: acceleration within 5.3e-5 m/s2 of the double loop (the float gather: 3.3e-5),
+    // density rate within 1.9e-7 of the largest (the gather: 1.5e-7).
+    std::printf("symmetric: |da| %.3g (gather %.3g) m/s2, |drho| %.3g (gather %.3g) of %.3g\n",
+                daS, daG, drS / rMax, drG / rMax, rMax);
+    EXPECT_LT(daS, 1e-4) << daS;
+    EXPECT_LT(drS, 1e-6 * rMax) << drS;
+
+    // The thread count does not enter.
+    for (int threads : {1, 3}) {
+        omp_set_num_threads(threads);
+        sph::ParticleRates r;
+        r.resize(ps.size());
+        const solvers::ForceMax m = loopsS->forces(a, cells, own.data(), r);
+        omp_set_num_threads(2);
+        EXPECT_EQ(m.count, ms.count);
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            differ += r.acceleration[i] != rs.acceleration[i] ||
+                              r.densityRate[i] != rs.densityRate[i]
+                          ? 1
+                          : 0;
+        }
+        EXPECT_EQ(differ, 0u) << threads << " threads";
+    }
 }
 
 // The shifting passes (solvers/wcsph/ParticleShifting.hpp) in float lanes (pairPrecision
@@ -905,6 +1027,7 @@ TEST(WcsphScheme, PackedFloatForceLoopAgreesWithMasked) {
     }
     solvers::SchemeParams pf = coarseTankParams(false);
     pf.singlePairs = true;
+    pf.symmetricPairs = false; // both are forms of the gather loop
     ::unsetenv("WCSPH_FLOAT_LOOP");
     const auto masked = solvers::makePairLoops(pf);
     ::setenv("WCSPH_FLOAT_LOOP", "packed", 1);
