@@ -2,11 +2,13 @@
 /// \brief One full symplectic step of WcsphScheme (stableDeltaT + step: sort, walls, buffers,
 /// two force evaluations, integration) on the still-water channel of StillChannel.hpp,
 /// N = 1e4, 1e5, 1e6 fluid particles, 1 and 2 OpenMP threads; BM_Step runs the default
-/// (pairPrecision single), BM_StepDoublePairs the double loops at 1e5.
+/// (pairPrecision single, pairLoop symmetric), BM_StepGatherPairs the float gather loop and
+/// BM_StepDoublePairs the double loops at 1e5.
 ///
 /// Counters: particle-steps/s (fluid particles times steps per wall second, the solver's own
 /// unit), interactions/s (WcsphScheme::interactions(): one particle seeing one neighbour in
-/// one force evaluation), neighbours (mean per fluid particle and evaluation), ns/particle-step.
+/// one force evaluation; the symmetric loop counts a pair once for each fluid particle it is
+/// applied to, so the count is the gather form's), neighbours (mean per fluid particle and evaluation), ns/particle-step.
 
 #include "StillChannel.hpp"
 
@@ -17,11 +19,12 @@ namespace {
 
 using namespace wcsph;
 
-void runSteps(benchmark::State& state, bool singlePairs) {
+void runSteps(benchmark::State& state, bool singlePairs, bool symmetricPairs = true) {
     const int threads = static_cast<int>(state.range(1));
     omp_set_num_threads(threads);
     bench::StillChannel c = bench::makeStillChannel(state.range(0));
     c.params.singlePairs = singlePairs;
+    c.params.symmetricPairs = symmetricPairs;
     boundaries::OpenBoundaries open(c.openParams);
     solvers::WcsphScheme scheme(c.params, c.set, &open);
     double time = 0;
@@ -55,6 +58,8 @@ void runSteps(benchmark::State& state, bool singlePairs) {
 void BM_Step(benchmark::State& state) { runSteps(state, true); }
 /// pairPrecision double: the 4-double loops, for the comparison in one build.
 void BM_StepDoublePairs(benchmark::State& state) { runSteps(state, false); }
+/// pairLoop gather: the float force loop in gather form.
+void BM_StepGatherPairs(benchmark::State& state) { runSteps(state, true, false); }
 
 // Wall-clock time (OpenMP). The 1e6 case runs a fixed 3 steps per repetition (~1 s each).
 BENCHMARK(BM_Step)
@@ -68,6 +73,13 @@ BENCHMARK(BM_Step)
     ->ArgsProduct({{1000000}, {1, 2}})
     ->UseRealTime()
     ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_StepGatherPairs)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{100000}, {1, 2}})
+    ->UseRealTime()
+    ->MinTime(1.0)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_StepDoublePairs)

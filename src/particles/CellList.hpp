@@ -59,6 +59,11 @@ public:
         return static_cast<int>(fy) * nx_ + static_cast<int>(fx);
     }
     std::uint32_t cellStart(int c) const { return start_[c]; }
+    /// The centre of cell c (a reference point that depends on the grid only).
+    Vector2 cellCentre(int c) const {
+        const int ix = c % nx_, iy = c / nx_;
+        return {lo_.x() + (ix - xSplit_ + 0.5) / invColumn_, lo_.y() + (iy - 1 + 0.5) / invCell_};
+    }
 
     /// Call f(begin, end) for the three contiguous index ranges (rows iy-1, iy, iy+1) that
     /// hold every particle within one cell size of x.

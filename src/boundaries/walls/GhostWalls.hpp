@@ -36,6 +36,7 @@
 #include "sph/physics/EquationOfState.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -111,36 +112,83 @@ template <class Kernel, bool single = false> struct GhostWallUpdate {
     }
 
     /// The float lanes, over the non-wall particles alone (PairArrays::nonWall): the ghosts
-    /// of the candidate ranges are skipped, not loaded and masked.
+    /// of the candidate ranges are skipped, not loaded and masked. Consecutive walls whose
+    /// nodes lie in one cell (the layers of a bed column, mostly) share their candidate
+    /// ranges, so up to 'maxGroup' of them run over the candidates together: the candidates'
+    /// positions and state are loaded, and their positions taken relative to the cell's
+    /// centre, once for the group. Each node's relative position is then the centre's plus
+    /// the node's offset from the centre, the same for a node alone or in a group: results do
+    /// not depend on the grouping (nor on the blocks, the threads or a decomposition).
+    static constexpr int maxGroup = 4;
     template <class T>
     [[gnu::always_inline]] void runFloat(std::ptrdiff_t w0, std::ptrdiff_t w1, const Kernel& Kl,
                                          float s2, const GhostPairParams<float>& c) const {
+        std::ptrdiff_t w = w0;
+        while (w < w1) {
+            const int cell = cells.cellOf(ps.mirror[wallIndex[w]]);
+            int g = 1;
+            while (g < maxGroup && w + g < w1 &&
+                   cells.cellOf(ps.mirror[wallIndex[w + g]]) == cell) {
+                ++g;
+            }
+            if (g == 4) {
+                groupFloat<T, 4>(w, cell, Kl, s2, c);
+            } else if (g == 3) {
+                groupFloat<T, 3>(w, cell, Kl, s2, c);
+            } else if (g == 2) {
+                groupFloat<T, 2>(w, cell, Kl, s2, c);
+            } else {
+                groupFloat<T, 1>(w, cell, Kl, s2, c);
+            }
+            w += g;
+        }
+    }
+
+    /// Walls w .. w + G - 1, whose nodes lie in 'cell'.
+    template <class T, int G>
+    [[gnu::always_inline]] void groupFloat(std::ptrdiff_t w, int cell, const Kernel& Kl, float s2,
+                                           const GhostPairParams<float>& c) const {
         namespace simd = kernels::simd;
         const PairArrays::NonWall& nw = a.nonWall;
         const sph::FlatPositions<double> pos{nw.x.data(), nw.y.data()};
         const sph::NonWallParticles ranges{nw.before.data()};
         const float rhoRef = static_cast<float>(a.rhoRef);
-        for (std::ptrdiff_t w = w0; w < w1; ++w) {
-            const std::uint32_t k = wallIndex[w];
+        const Vector2 centre = cells.cellCentre(cell);
+        float ox[G], oy[G], kx[G], ky[G];
+        for (int m = 0; m < G; ++m) {
+            const std::uint32_t k = wallIndex[w + m];
             const Vector2 node = ps.mirror[k];
             const Vector2 xk = ps.position[k];
-            // r_k - r_j = (r_k - r_I) + (r_I - r_j): the second part is the candidate's
-            // relative position, so float lanes never hold an absolute position.
-            const float kx = static_cast<float>(xk.x() - node.x());
-            const float ky = static_cast<float>(xk.y() - node.y());
-            ShepardSums<T> s;
-            sph::forEachCandidate<T, false>(
-                cells, node, node.x(), node.y(), pos, s2,
-                [&](std::uint32_t j, T rx, T ry, T r2, auto in) __attribute__((always_inline)) {
-                    const T wV = simd::keep(Kl.WIn(r2) * simd::load<T>(nw.vol.data() + j), in);
-                    const sph::PairState<T> sj{simd::load<T>(nw.ux.data() + j),
-                                               simd::load<T>(nw.uy.data() + j),
-                                               simd::load<T>(nw.drho.data() + j) + rhoRef,
-                                               simd::load<T>(nw.p.data() + j)};
-                    ghostPair(wV, kx + rx, ky + ry, sj, c, s);
-                },
-                ranges);
-            finish(w, k, node, xk, laneSumsDouble(s));
+            // r_I - r_j = (r_I - centre) + (centre - r_j); r_k - r_j = (r_k - r_I) + (r_I - r_j):
+            // float lanes never hold an absolute position.
+            ox[m] = static_cast<float>(node.x() - centre.x());
+            oy[m] = static_cast<float>(node.y() - centre.y());
+            kx[m] = static_cast<float>(xk.x() - node.x());
+            ky[m] = static_cast<float>(xk.y() - node.y());
+        }
+        ShepardSums<T> s[G];
+        // The support cut is per node (below): the candidate loop's own cut is off.
+        sph::forEachCandidate<T, false>(
+            cells, ps.mirror[wallIndex[w]], centre.x(), centre.y(), pos,
+            std::numeric_limits<float>::infinity(),
+            [&](std::uint32_t j, T cx, T cy, T, auto valid) __attribute__((always_inline)) {
+                const T vol = simd::load<T>(nw.vol.data() + j);
+                const sph::PairState<T> sj{simd::load<T>(nw.ux.data() + j),
+                                           simd::load<T>(nw.uy.data() + j),
+                                           simd::load<T>(nw.drho.data() + j) + rhoRef,
+                                           simd::load<T>(nw.p.data() + j)};
+                for (int m = 0; m < G; ++m) {
+                    const T rx = cx + ox[m];
+                    const T ry = cy + oy[m];
+                    const T r2 = rx * rx + ry * ry;
+                    const T wV = simd::keep(Kl.WIn(r2) * vol, valid & (r2 < s2));
+                    ghostPair(wV, kx[m] + rx, ky[m] + ry, sj, c, s[m]);
+                }
+            },
+            ranges);
+        for (int m = 0; m < G; ++m) {
+            const std::uint32_t k = wallIndex[w + m];
+            finish(w + m, k, ps.mirror[k], ps.position[k], laneSumsDouble(s[m]));
         }
     }
 
