@@ -297,6 +297,14 @@ wait "$mpiPid"
 status=$?
 set -e
 [ "$status" -ne 0 ] || fail "kill: mpirun exited 0 after a process was killed"
+# mpirun can return while the surviving rank is still exiting (slow under the sanitizers on
+# a loaded machine), and that rank holds the case lock until it has gone: wait for it.
+for _ in $(seq 1 300); do
+    pgrep -f -- "wcsphFoam -case $k -parallel" > /dev/null || break
+    sleep 0.1
+done
+! pgrep -f -- "wcsphFoam -case $k -parallel" > /dev/null ||
+    fail "kill: a wcsphFoam process of the killed run still runs 30 s after mpirun ended"
 "$reconstructPar" -case "$k" -noZero > "$k/log.reconstructPar" 2>&1 ||
     { cat "$k/log.reconstructPar"; fail "kill: reconstructPar"; }
 merged=0
