@@ -75,19 +75,16 @@ BENCHMARK(BM_Step)
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond);
 
-BENCHMARK(BM_StepGatherPairs)
-    ->ArgNames({"N", "threads"})
-    ->ArgsProduct({{100000}, {1, 2}})
-    ->UseRealTime()
-    ->MinTime(1.0)
-    ->Unit(benchmark::kMillisecond);
-
-BENCHMARK(BM_StepDoublePairs)
-    ->ArgNames({"N", "threads"})
-    ->ArgsProduct({{100000}, {1, 2}})
-    ->UseRealTime()
-    ->MinTime(1.0)
-    ->Unit(benchmark::kMillisecond);
+/// The variants at 1e5, 1 and 2 threads, timed as BM_Step.
+void at1e5(benchmark::internal::Benchmark* b) {
+    b->ArgNames({"N", "threads"})
+        ->ArgsProduct({{100000}, {1, 2}})
+        ->UseRealTime()
+        ->MinTime(1.0)
+        ->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_StepGatherPairs)->Apply(at1e5);
+BENCHMARK(BM_StepDoublePairs)->Apply(at1e5);
 
 } // namespace
 

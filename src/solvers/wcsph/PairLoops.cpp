@@ -36,6 +36,7 @@ sph::FluidPairParams<double> fluidPairParams(const SchemeParams& p, Scalar suppo
 /// WCSPH_FLOAT_LOOP=packed: faster on StepBench's full channel (1.12 to 1.17 times), slower on
 /// the fullJump tutorial at 2 threads (doc/performance.md), so the one-pass masked loop is the
 /// default. A switch for benchmarks and comparisons (bench/README.md), read once per solver.
+/// It is a form of the gather loop: with pairLoop symmetric (the default) it is not used.
 bool compactedFloatLoops() {
     const char* env = std::getenv("WCSPH_FLOAT_LOOP");
     return env && std::string_view(env) == "packed";

@@ -146,6 +146,30 @@ MomentumDrift isolatedPatchDrift(bool singlePairs) {
     return {(totalMomentum(ps) - m0).norm(), scale, scheme.interactions()};
 }
 
+/// The indices of the wall particles of ps (in its current order).
+std::vector<std::uint32_t> wallIndices(const ParticleSet& ps) {
+    std::vector<std::uint32_t> walls;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == ParticleKind::wall) {
+            walls.push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    return walls;
+}
+
+/// ps's walls updated by 'loops' from the fluid, then ps packed with the float copies, as
+/// the scheme packs it before a force evaluation (ps in the order of 'cells').
+PairArrays packedAfterWalls(const solvers::PairLoops& loops, ParticleSet& ps,
+                            const CellList& cells, double rho0) {
+    PairArrays a;
+    a.single = true;
+    a.rhoRef = rho0;
+    a.pack(ps);
+    loops.walls(ps, a, cells, wallIndices(ps));
+    a.pack(ps);
+    return a;
+}
+
 } // namespace
 
 // An isolated patch of fluid with random velocities, no walls, no gravity: the pair forces
@@ -723,12 +747,7 @@ TEST(GhostWalls, FreeSlipMirrorsNormalVelocityAndCarriesHydrostatics) {
     CellList cells(box.min, box.max, K.support());
     cells.build(ps.position);
     ps.permute(cells.order());
-    std::vector<std::uint32_t> walls;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] == ParticleKind::wall) {
-            walls.push_back(static_cast<std::uint32_t>(i));
-        }
-    }
+    const std::vector<std::uint32_t> walls = wallIndices(ps);
     boundaries::WallParams wp;
     wp.eos.c0 = 10;
     boundaries::updateGhostWalls(ps, cells, K, wp, walls);
@@ -778,12 +797,7 @@ TEST(WcsphScheme, FloatPairLoopsAgreeWithDouble) {
     CellList cells(pd.lo, pd.hi, loopsD->support() + pd.skin * pd.h, 4);
     cells.build(ps.position);
     ps.permute(cells.order());
-    std::vector<std::uint32_t> walls;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] == ParticleKind::wall) {
-            walls.push_back(static_cast<std::uint32_t>(i));
-        }
-    }
+    const std::vector<std::uint32_t> walls = wallIndices(ps);
     PairArrays a;
     a.single = true;
     a.rhoRef = pd.eos.rho0;
@@ -876,18 +890,7 @@ TEST(WcsphScheme, SymmetricPairsAgreeWithGather) {
             ++notOwned;
         }
     }
-    std::vector<std::uint32_t> walls;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] == ParticleKind::wall) {
-            walls.push_back(static_cast<std::uint32_t>(i));
-        }
-    }
-    PairArrays a;
-    a.single = true;
-    a.rhoRef = pd.eos.rho0;
-    a.pack(ps);
-    loopsD->walls(ps, a, cells, walls);
-    a.pack(ps);
+    const PairArrays a = packedAfterWalls(*loopsD, ps, cells, pd.eos.rho0);
     ASSERT_GT(ps.size(), 4096u); // the parallel loop (SymmetricForces: 4 blocks of 1024)
     ASSERT_GT(notOwned, 500u);
 
@@ -1036,18 +1039,7 @@ TEST(WcsphScheme, PackedFloatForceLoopAgreesWithMasked) {
     CellList cells(pf.lo, pf.hi, packed->support() + pf.skin * pf.h, 4);
     cells.build(ps.position);
     ps.permute(cells.order());
-    std::vector<std::uint32_t> walls;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] == ParticleKind::wall) {
-            walls.push_back(static_cast<std::uint32_t>(i));
-        }
-    }
-    PairArrays a;
-    a.single = true;
-    a.rhoRef = pf.eos.rho0;
-    a.pack(ps);
-    packed->walls(ps, a, cells, walls);
-    a.pack(ps);
+    const PairArrays a = packedAfterWalls(*packed, ps, cells, pf.eos.rho0);
     sph::ParticleRates rm, rp, rp2;
     rm.resize(ps.size());
     rp.resize(ps.size());
